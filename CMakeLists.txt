@@ -41,44 +41,54 @@ if(TILTSIM_FUZZ)
 endif()
 
 add_library(tiltsim_core STATIC
-  src/abort_check.cpp
-  src/actuators.cpp
-  src/allocation.cpp
-  src/config.cpp
-  src/config_model.cpp
-  src/controller.cpp
-  src/csv.cpp
-  src/csv_diff.cpp
-  src/csv_table.cpp
-  src/dynamics.cpp
-  src/envelope.cpp
-  src/feedforward_memo.cpp
-  src/frames.cpp
-  src/ground.cpp
-  src/hover.cpp
-  src/input_guard.cpp
-  src/integrators.cpp
-  src/metrics.cpp
-  src/model.cpp
-  src/output_file.cpp
-  src/overrides.cpp
-  src/paper_model.cpp
-  src/reference.cpp
-  src/rotor_gyro.cpp
-  src/run_summary.cpp
-  src/run_size.cpp
-  src/scenario.cpp
-  src/scenario_document.cpp
-  src/simulation.cpp
-  src/time_grid.cpp
-  src/timeseries.cpp
-  src/trim.cpp
-  src/trim_equations.cpp
-  src/trim_schedule.cpp
-  src/yaml_reader.cpp
+  # core/
+  src/core/frames.cpp
+  # model/
+  src/model/actuators.cpp
+  src/model/allocation.cpp
+  src/model/ground.cpp
+  src/model/paper_dynamics.cpp
+  src/model/rigid_body.cpp
+  src/model/rotor_gyro.cpp
+  src/model/vehicle_model.cpp
+  # control/
+  src/control/feedforward_memo.cpp
+  src/control/operating_point.cpp
+  src/control/paper_controller.cpp
+  src/control/reference.cpp
+  # trim/
+  src/trim/envelope.cpp
+  src/trim/trim.cpp
+  src/trim/trim_equations.cpp
+  src/trim/trim_schedule.cpp
+  # sim/
+  src/sim/divergence.cpp
+  src/sim/integrators.cpp
+  src/sim/metrics.cpp
+  src/sim/scenario.cpp
+  src/sim/simulation.cpp
+  src/sim/time_grid.cpp
+  # io/
+  src/io/csv_diff.cpp
+  src/io/csv_reader.cpp
+  src/io/csv_writer.cpp
+  src/io/output_estimate.cpp
+  src/io/output_file.cpp
+  src/io/run_summary.cpp
+  src/io/timeseries.cpp
+  # config/
+  src/config/input_guard.cpp
+  src/config/loader.cpp
+  src/config/model_keys.cpp
+  src/config/overrides.cpp
+  src/config/scenario_document.cpp
+  src/config/yaml_reader.cpp
 )
-target_include_directories(tiltsim_core PUBLIC include)
-target_link_libraries(tiltsim_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE tiltsim_options)
+add_library(tiltsim::core ALIAS tiltsim_core)
+# Public headers under include/tiltsim/<subsystem>/; private ones beside their sources in src/.
+target_include_directories(tiltsim_core PUBLIC include PRIVATE src)
+# yaml-cpp and fmt are private: no public header includes them.
+target_link_libraries(tiltsim_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt tiltsim_options)
 if(TILTSIM_SANITIZE OR TILTSIM_FUZZ)
   target_link_options(tiltsim_core INTERFACE -fsanitize=address,undefined)
 endif()
@@ -95,7 +105,7 @@ add_executable(tiltsim
   src/cli/signal_cleanup.cpp
   src/cli/trim_command.cpp
 )
-target_link_libraries(tiltsim PRIVATE tiltsim_core CLI11::CLI11 tiltsim_options)
+target_link_libraries(tiltsim PRIVATE tiltsim_core CLI11::CLI11 fmt::fmt tiltsim_options)
 
 if(TILTSIM_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixtures.hpp"
-#include "tiltsim/config.hpp"
+#include "tiltsim/config/loader.hpp"
 
 namespace tiltsim::bench {
 namespace {

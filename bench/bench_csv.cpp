@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "bench_fixtures.hpp"
-#include "tiltsim/csv.hpp"
-#include "tiltsim/timeseries.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/io/timeseries.hpp"
 
 namespace tiltsim::bench {
 namespace {

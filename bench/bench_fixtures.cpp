@@ -6,9 +6,9 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "tiltsim/config.hpp"
-#include "tiltsim/csv.hpp"
-#include "tiltsim/timeseries.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/io/timeseries.hpp"
 
 namespace tiltsim::bench {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "tiltsim/frames.hpp"
+#include "tiltsim/core/frames.hpp"
 
 namespace tiltsim::bench {
 namespace {

@@ -3,13 +3,13 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixtures.hpp"
-#include "tiltsim/actuators.hpp"
-#include "tiltsim/allocation.hpp"
-#include "tiltsim/controller.hpp"
-#include "tiltsim/dynamics.hpp"
-#include "tiltsim/frames.hpp"
-#include "tiltsim/hover.hpp"
-#include "tiltsim/integrators.hpp"
+#include "tiltsim/model/actuators.hpp"
+#include "tiltsim/model/allocation.hpp"
+#include "tiltsim/control/paper_controller.hpp"
+#include "tiltsim/model/rigid_body.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/sim/integrators.hpp"
 
 namespace tiltsim::bench {
 namespace {

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "bench_fixtures.hpp"
-#include "tiltsim/time_grid.hpp"
-#include "tiltsim/trim.hpp"
-#include "tiltsim/trim_schedule.hpp"
+#include "tiltsim/sim/time_grid.hpp"
+#include "tiltsim/trim/trim.hpp"
+#include "tiltsim/trim/trim_schedule.hpp"
 
 namespace tiltsim::bench {
 namespace {

@@ -1,6 +1,6 @@
 # Fuzzing of the configuration loaders (fuzz_config.cpp).
 # - TILTSIM_FUZZ=ON (clang++ only): tiltsim_fuzz_config, the libFuzzer executable; run it with
-#   scripts/fuzz.sh SECONDS.
+#   scripts/dev/fuzz.sh SECONDS.
 # - With the tests: tiltsim_fuzz_replay feeds every input of the corpora to the same harness once
 #   (CTest fuzz_corpus_replay), so inputs that once crashed stay fixed in every build.
 set(TILTSIM_FUZZ_CORPORA

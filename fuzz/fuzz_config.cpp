@@ -9,13 +9,13 @@
 #include <string>
 #include <string_view>
 
-#include "tiltsim/abort_check.hpp"
-#include "tiltsim/config.hpp"
-#include "tiltsim/csv.hpp"
-#include "tiltsim/error.hpp"
-#include "tiltsim/run_size.hpp"
-#include "tiltsim/simulation.hpp"
-#include "tiltsim/timeseries.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/io/output_estimate.hpp"
+#include "tiltsim/sim/simulation.hpp"
+#include "tiltsim/io/timeseries.hpp"
 
 namespace {
 

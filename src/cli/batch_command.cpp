@@ -19,7 +19,7 @@
 
 #include "commands.hpp"
 #include "run_arguments.hpp"
-#include "tiltsim/error.hpp"
+#include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
 namespace {

@@ -6,19 +6,18 @@
 
 #include <fmt/format.h>
 
-#include "tiltsim/actuators.hpp"
+#include "tiltsim/model/actuators.hpp"
 #include "signal_cleanup.hpp"
-#include "tiltsim/abort_check.hpp"
-#include "tiltsim/config.hpp"
-#include "tiltsim/csv.hpp"
-#include "tiltsim/error.hpp"
-#include "tiltsim/output_file.hpp"
-#include "tiltsim/run_summary.hpp"
-#include "tiltsim/scenario_document.hpp"
-#include "tiltsim/run_size.hpp"
-#include "tiltsim/simulation.hpp"
-#include "tiltsim/timeseries.hpp"
-#include "tiltsim/version.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/io/output_file.hpp"
+#include "tiltsim/io/run_summary.hpp"
+#include "tiltsim/io/output_estimate.hpp"
+#include "tiltsim/sim/simulation.hpp"
+#include "tiltsim/io/timeseries.hpp"
+#include "tiltsim/core/version.hpp"
 #include "progress.hpp"
 
 namespace tiltsim::cli {
@@ -64,7 +63,7 @@ void print_summary(const Scenario& scenario, const RunResult& result, const std:
   std::fprintf(stderr, "%s\n", line.c_str());
 }
 
-// Warns before a run whose CSV would exceed about 1 GB (run_size.hpp).
+// Warns before a run whose CSV would exceed about 1 GB (output_estimate.hpp).
 void warn_if_large(const Scenario& scenario, const std::string& out) {
   const RunSize size = estimate_run_size(scenario);
   if (size.bytes <= kLargeOutputBytes) return;
@@ -77,7 +76,6 @@ void warn_if_large(const Scenario& scenario, const std::string& out) {
 }  // namespace
 
 int run_command(const RunOptions& options) {
-  ScenarioDocument document;
   Scenario scenario;
   std::optional<SummaryFormat> summary_format;
   try {
@@ -88,8 +86,7 @@ int run_command(const RunOptions& options) {
                                      options.summary_path));
       }
     }
-    document = load_scenario_document(options.scenario_path, options.overrides);
-    scenario = read_scenario(document);
+    scenario = load_scenario(options.scenario_path, options.overrides);
   } catch (const InputError& e) {
     std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
     return 2;
@@ -104,7 +101,8 @@ int run_command(const RunOptions& options) {
   std::unique_ptr<OutputFile> file;
   try {
     if (!options.dump_config_path.empty()) {
-      write_file(options.dump_config_path, effective_config_yaml(document, dump_header(options)));
+      write_file(options.dump_config_path, effective_config_yaml(options.scenario_path, options.overrides,
+                                                                dump_header(options)));
     }
     file = std::make_unique<OutputFile>(out);
   } catch (const OutputError& e) {  // a bad -o or --dump-config (no such directory, no permission)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tiltsim/overrides.hpp"
+#include "tiltsim/config/overrides.hpp"
 
 namespace tiltsim::cli {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "tiltsim/csv_diff.hpp"
-#include "tiltsim/csv_table.hpp"
-#include "tiltsim/error.hpp"
+#include "tiltsim/io/csv_diff.hpp"
+#include "tiltsim/io/csv_reader.hpp"
+#include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
 namespace {

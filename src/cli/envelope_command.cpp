@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "tiltsim/config.hpp"
-#include "tiltsim/csv.hpp"
-#include "tiltsim/envelope.hpp"
-#include "tiltsim/error.hpp"
-#include "tiltsim/output_file.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/trim/envelope.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/io/output_file.hpp"
 #include "trim_command.hpp"
 
 namespace tiltsim::cli {

@@ -8,8 +8,8 @@
 #include "batch_command.hpp"
 #include "commands.hpp"
 #include "run_arguments.hpp"
-#include "tiltsim/error.hpp"
-#include "tiltsim/version.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/core/version.hpp"
 #include "trim_command.hpp"
 
 int main(int argc, char** argv) {

@@ -1,6 +1,6 @@
 #include "report.hpp"
 
-#include "tiltsim/run_summary.hpp"
+#include "tiltsim/io/run_summary.hpp"
 
 #include <fmt/format.h>
 

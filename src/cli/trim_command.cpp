@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "report.hpp"
-#include "tiltsim/config.hpp"
-#include "tiltsim/error.hpp"
-#include "tiltsim/hover.hpp"
-#include "tiltsim/trim.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/trim/trim.hpp"
 
 namespace tiltsim::cli {
 namespace {

@@ -1,5 +1,5 @@
-# Settings shared by the golden regression tests (tests/golden_test.sh) and their regeneration
-# (scripts/update_golden.sh). Sourced, not run.
+# Settings shared by the golden regression tests (tests/cli/golden_test.sh) and their regeneration
+# (scripts/dev/update_golden.sh). Sourced, not run.
 
 # The shipped scenarios with a golden CSV tests/golden/<name>.csv.
 GOLDEN_SCENARIOS=(hover roll_hover paper_pitch18 open_loop_climb)

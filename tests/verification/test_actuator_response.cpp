@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "tiltsim/frames.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "verification_cases.hpp"
 
 using namespace tiltsim;

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "../model_test_support.hpp"
-#include "tiltsim/config.hpp"
+#include "model_test_support.hpp"
+#include "tiltsim/config/loader.hpp"
 #include "verification_cases.hpp"
 
 using namespace tiltsim;

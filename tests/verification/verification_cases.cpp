@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../model_test_support.hpp"
-#include "tiltsim/config.hpp"
-#include "tiltsim/controller.hpp"
-#include "tiltsim/frames.hpp"
-#include "tiltsim/hover.hpp"
-#include "tiltsim/simulation.hpp"
+#include "model_test_support.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/control/paper_controller.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/sim/simulation.hpp"
 
 namespace tiltsim::verification {
 namespace {

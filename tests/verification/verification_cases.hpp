@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "tiltsim/integrators.hpp"
-#include "tiltsim/model.hpp"
-#include "tiltsim/scenario.hpp"
+#include "tiltsim/sim/integrators.hpp"
+#include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/sim/scenario.hpp"
 
 namespace tiltsim::verification {
 

@@ -1,0 +1,92 @@
+// Figures of merit of a run, accumulated over every integration step (not only the written rows):
+// position tracking, attitude tracking, settling after the last reference change, rotor speeds and
+// time at a rotor-speed limit. simulate() feeds a MetricsAccumulator and returns its RunMetrics.
+#pragma once
+
+#include <limits>
+#include <optional>
+
+#include "tiltsim/model/actuators.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/state.hpp"
+#include "tiltsim/model/vehicle.hpp"
+
+namespace tiltsim {
+
+// The rotor-speed range the actuators enforce: a command outside it is clamped, and a step over
+// which any rotor's command is clamped counts as time "at a limit".
+struct RotorSpeedLimits {
+  double min = 0.0;                                      // [rad/s]
+  double max = std::numeric_limits<double>::infinity();  // [rad/s]
+};
+
+// The limits of `vehicle`: today only the clamp at 0 of actuators.cpp (a rotor cannot spin
+// backwards); the vehicle has no maximum speed yet, so max is +inf. Where a vehicle gains one, it
+// is returned here and every metric below uses it.
+RotorSpeedLimits rotor_speed_limits(const Vehicle& vehicle);
+
+// Settling after the last reference change. The reference is constant from t_start on: the end of
+// the last waypoint segment that moves, or of the last attitude segment that changes, whichever is
+// later (0 when nothing changes). The position has settled once |p_WB - r_T| stays within `band`
+// until the end of the run: band = max(2 % of the last moving segment's displacement, 1 cm).
+struct SettlingSpec {
+  double t_start = 0.0;  // [s]
+  double step = 0.0;     // [m] |displacement| of the last moving waypoint segment (0 if none)
+  double band = 0.01;    // [m]
+};
+SettlingSpec settling_spec(const Reference& reference);
+
+constexpr double kSettlingBandFraction = 0.02;  // of the step
+constexpr double kSettlingBandFloor = 0.01;     // [m]
+
+struct RunMetrics {
+  long samples = 0;  // states seen, t = 0 .. t_end
+  // Tracking, closed loop only (|p_WB - r_T| and |attitude - hover reference| per Euler angle).
+  bool has_reference = false;
+  double final_position_error = 0.0;  // [m] at t_end
+  double rms_position_error = 0.0;    // [m] over every state
+  double max_position_error = 0.0;    // [m]
+  double max_position_error_t = 0.0;  // [s]
+  EulerAngles max_attitude_error;     // [rad] per axis, wrapped to (-pi, pi] before |.|
+  SettlingSpec settling;
+  std::optional<double> settling_time;  // [s] after settling.t_start; empty if not settled by t_end
+  // Actuators (applied values).
+  double max_rotor_speed = 0.0;    // [rad/s] any rotor
+  double max_rotor_speed_t = 0.0;  // [s]
+  RotorSpeedLimits rotor_limits;
+  double time_at_rotor_limit = 0.0;  // [s] steps with any rotor's command clamped, times dt
+  double time_at_tilt_limit = 0.0;       // [s] steps with any tilt command clamped, times dt
+  double time_at_tilt_rate_limit = 0.0;  // [s] steps with a servo held at its slew limit, times dt
+};
+
+class MetricsAccumulator {
+ public:
+  // `settling` for closed loop; `dt` [s] is the step over which each applied value is held.
+  MetricsAccumulator(double dt, RotorSpeedLimits limits, std::optional<SettlingSpec> settling);
+
+  // The state at `t`, the actuator command and the values applied over [t, t + dt) (`held` false
+  // for the last state, whose actuators act over no step). `reference` is null in open loop.
+  void add(double t, const State& state, const ActuatorValues& command,
+           const ActuatorValues& applied, const ReferenceSample* reference, bool held);
+  // The same, given `attitude` = euler_from_quaternion(state.q_WB) (the controller's, so the
+  // loop converts the attitude once per step).
+  void add(double t, const State& state, const EulerAngles& attitude,
+           const ActuatorValues& command, const ActuatorValues& applied,
+           const ReferenceSample* reference, bool held);
+
+  // The tilt limits that bound over the step just started (actuators.hpp); called once per step.
+  void add_saturation(const ActuatorSaturation& saturated);
+  RunMetrics finish() const;
+
+ private:
+  double dt_;
+  RunMetrics m_;
+  double sum_squared_error_ = 0.0;       // [m^2]
+  std::optional<double> in_band_since_;  // [s] start of the current stretch inside the band
+  long steps_at_limit_ = 0;
+  long steps_at_tilt_limit_ = 0;
+  long steps_at_tilt_rate_limit_ = 0;
+};
+
+}  // namespace tiltsim

@@ -1,0 +1,66 @@
+// A validated scenario: what to simulate, for how long, and how it is driven (closed loop by the
+// paper's controller, or open loop by a schedule of actuator commands).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/control/gains.hpp"
+#include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/sim/integrators.hpp"
+#include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/state.hpp"
+#include "tiltsim/model/vehicle.hpp"
+
+namespace tiltsim {
+
+class TrimSchedule;  // trim_schedule.hpp
+
+struct SimSettings {
+  double dt = 0.001;                        // [s] fixed step
+  double duration = 0.0;                    // [s] a whole number of steps
+  Integrator integrator = Integrator::kEuler;
+  DynamicsModel model = DynamicsModel::kRigidBody;  // sim.model: rigid_body | paper
+  bool ground = true;  // sim.ground: the vehicle cannot go below z = 0 (ground.hpp)
+  AbortLimits abort;  // sim.abort: limits that stop the run as diverged
+};
+
+struct OutputSettings {
+  long every = 1;  // write every Nth step (the last step is always written)
+};
+
+struct ClosedLoop {
+  Gains gains;
+  HoverMode hover = HoverMode::kTheorem;
+  Reference reference;
+  // hover == kTrim: the trims along reference.attitude(), computed by the loader (which locates
+  // an attitude without a trim at its entry); simulate() computes it when it is null.
+  std::shared_ptr<const TrimSchedule> trim;
+};
+
+// One entry of an open-loop schedule: `command` is held from t until the next entry's t.
+struct OpenLoopKey {
+  double t = 0.0;          // [s]
+  ActuatorValues command;  // the four tilts are independent in open loop
+};
+
+struct OpenLoop {
+  std::vector<OpenLoopKey> schedule;  // times strictly increasing, the first at t = 0
+
+  ActuatorValues at(double t) const;
+};
+
+struct Scenario {
+  std::string name;  // the scenario file's stem; names the default output file
+  Vehicle vehicle;
+  SimSettings sim;
+  OutputSettings output;
+  State initial;
+  std::variant<ClosedLoop, OpenLoop> control;
+};
+
+}  // namespace tiltsim

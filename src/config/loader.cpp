@@ -1,0 +1,401 @@
+#include "tiltsim/config/loader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "config/model_keys.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/config/overrides.hpp"
+#include "tiltsim/sim/time_grid.hpp"
+#include "tiltsim/trim/trim_schedule.hpp"
+#include "config/scenario_document.hpp"
+#include "config/yaml_reader.hpp"
+
+namespace tiltsim {
+namespace {
+
+// ---- value checks -------------------------------------------------------------------------
+
+double positive(const YamlValue& v) {
+  const double x = v.as_double();
+  if (!(x > 0.0)) v.fail(fmt::format("must be > 0 (got {})", x));
+  return x;
+}
+
+double non_negative(const YamlValue& v) {
+  const double x = v.as_double();
+  if (!(x >= 0.0)) v.fail(fmt::format("must be >= 0 (got {})", x));
+  return x;
+}
+
+Eigen::Vector3d positive3(const YamlValue& v) {
+  const Eigen::Vector3d x = v.as_vector3();
+  for (int i = 0; i < 3; ++i) {
+    if (!(x[i] > 0.0)) v.fail(fmt::format("element {} must be > 0 (got {})", i, x[i]));
+  }
+  return x;
+}
+
+Eigen::Vector3d non_negative3(const YamlValue& v) {
+  const Eigen::Vector3d x = v.as_vector3();
+  for (int i = 0; i < 3; ++i) {
+    if (!(x[i] >= 0.0)) v.fail(fmt::format("element {} must be >= 0 (got {})", i, x[i]));
+  }
+  return x;
+}
+
+// Checks that `t` (read from `v`) is >= 0 and after `previous`.
+double schedule_time(const YamlValue& v, const double* previous) {
+  const double t = v.as_double();
+  if (t < 0.0) v.fail(fmt::format("must be >= 0 (got {})", t));
+  if (previous != nullptr && !(t > *previous)) {
+    v.fail(fmt::format("times must be strictly increasing (got {} after {})", t, *previous));
+  }
+  return t;
+}
+
+// A hover-attitude reference angle: |angle| < 90 deg, where the Theorem 1-2 hover exists.
+double hover_angle(const YamlValue& v) {
+  const double deg = v.as_double();
+  if (!(std::abs(deg) < 90.0)) v.fail(fmt::format("must lie in (-90, 90) degrees (got {})", deg));
+  return deg_to_rad(deg);
+}
+
+// ---- sub-files -----------------------------------------------------------------------------
+
+// The `key` section of the scenario: the one an override resolved, else the inline map or the file
+// the entry names (scenario_document.hpp). Takes the key from `m` either way.
+YamlValue section(const ScenarioDocument& doc, MapReader& m, const std::string& key) {
+  const YamlValue entry = m.required(key);
+  const std::optional<YamlValue>& resolved = key == "vehicle" ? doc.vehicle : doc.gains;
+  return resolved ? *resolved : load_section(entry, doc.root.file);
+}
+
+// ---- sections ------------------------------------------------------------------------------
+
+Vehicle read_vehicle(const YamlValue& value) {
+  MapReader m(value);
+  Vehicle v;
+  v.mass = positive(m.required("mass"));
+  v.gravity = positive(m.required("gravity"));
+  v.arm_length = positive(m.required("arm_length"));
+  v.inertia = positive3(m.required("inertia"));
+  v.thrust_coefficient = positive(m.required("thrust_coefficient"));
+  v.torque_coefficient = non_negative(m.required("torque_coefficient"));
+  if (m.has("linear_drag")) v.linear_drag = non_negative3(m.optional("linear_drag"));
+  if (m.has("angular_drag")) v.angular_drag = non_negative3(m.optional("angular_drag"));
+  read_actuator_keys(m, v.actuators);
+  m.finish();
+  return v;
+}
+
+Gains read_gains(const YamlValue& value) {
+  MapReader m(value);
+  Gains g;
+  const std::pair<const char*, double*> fields[] = {
+      {"kp_x", &g.kp_x},         {"kd_x", &g.kd_x},         {"kp_y", &g.kp_y},
+      {"kd_y", &g.kd_y},         {"kp_z", &g.kp_z},         {"kd_z", &g.kd_z},
+      {"kp_phi", &g.kp_phi},     {"kd_phi", &g.kd_phi},     {"kp_theta", &g.kp_theta},
+      {"kd_theta", &g.kd_theta}, {"kp_psi", &g.kp_psi},     {"kd_psi", &g.kd_psi},
+      {"kp_phi_h", &g.kp_phi_h}, {"kd_phi_h", &g.kd_phi_h}, {"kp_theta_h", &g.kp_theta_h},
+      {"kd_theta_h", &g.kd_theta_h},
+  };
+  for (const auto& [key, field] : fields) *field = non_negative(m.required(key));
+  const YamlValue limit = m.required("max_attitude_correction_deg");
+  const double limit_deg = limit.as_double();
+  if (!(limit_deg > 0.0 && limit_deg < 90.0)) {
+    limit.fail(fmt::format("must lie in (0, 90) degrees (got {})", limit_deg));
+  }
+  g.max_attitude_correction = deg_to_rad(limit_deg);
+  m.finish();
+  return g;
+}
+
+HoverMode read_controller(const YamlValue& value) {
+  MapReader m(value);
+  HoverMode mode = HoverMode::kTheorem;
+  if (m.has("hover")) {
+    const YamlValue v = m.optional("hover");
+    const auto parsed = hover_mode_from_name(v.as_string());
+    if (!parsed) {
+      v.fail(fmt::format("unknown hover mode '{}' (expected: theorem, trim)", v.as_string()));
+    }
+    mode = *parsed;
+  }
+  m.finish();
+  return mode;
+}
+
+// sim.abort (divergence.hpp); each key optional, defaulting to AbortLimits'.
+AbortLimits read_abort(const YamlValue& value) {
+  MapReader m(value);
+  AbortLimits a = scenario_abort_defaults();
+  if (m.has("max_tilt_deg")) {
+    const YamlValue v = m.optional("max_tilt_deg");
+    a.max_tilt_deg = v.as_double();
+    if (!(a.max_tilt_deg > 0.0 && a.max_tilt_deg <= 180.0)) {
+      v.fail(fmt::format("must lie in (0, 180] degrees (got {})", a.max_tilt_deg));
+    }
+  }
+  if (m.has("max_rate")) a.max_rate = positive(m.optional("max_rate"));
+  if (m.has("min_altitude")) a.min_altitude = m.optional("min_altitude").as_double();
+  m.finish();
+  return a;
+}
+
+SimSettings read_sim(const YamlValue& value) {
+  MapReader m(value);
+  SimSettings s;
+  const YamlValue dt = m.required("dt");
+  s.dt = positive(dt);
+  const YamlValue duration = m.required("duration");
+  s.duration = positive(duration);
+  if (s.dt > s.duration) dt.fail(fmt::format("must not exceed sim.duration ({} > {})", s.dt, s.duration));
+  if (TimeGrid::steps_for(s.dt, s.duration) < 0) {
+    duration.fail(fmt::format("must be a whole number of steps of sim.dt (got {} / {} = {})",
+                              s.duration, s.dt, s.duration / s.dt));
+  }
+  if (m.has("integrator")) {
+    const YamlValue v = m.optional("integrator");
+    const auto parsed = integrator_from_name(v.as_string());
+    if (!parsed) v.fail(fmt::format("unknown integrator '{}' (expected: euler, rk4)", v.as_string()));
+    s.integrator = *parsed;
+  }
+  read_sim_model_keys(m, s);
+  s.abort = m.has("abort") ? read_abort(m.optional("abort")) : scenario_abort_defaults();
+  m.finish();
+  return s;
+}
+
+OutputSettings read_output(const YamlValue& value) {
+  MapReader m(value);
+  OutputSettings o;
+  if (m.has("every")) {
+    const YamlValue v = m.optional("every");
+    o.every = v.as_long();
+    if (o.every < 1) v.fail(fmt::format("must be >= 1 (got {})", o.every));
+  }
+  m.finish();
+  return o;
+}
+
+State read_initial(const YamlValue& value) {
+  MapReader m(value);
+  State s;
+  if (m.has("position")) s.p_WB = m.optional("position").as_vector3();
+  if (m.has("velocity")) s.v_WB = m.optional("velocity").as_vector3();
+  if (m.has("attitude_deg")) {
+    const Eigen::Vector3d deg = m.optional("attitude_deg").as_vector3();
+    s.q_WB = quaternion_from_euler({deg_to_rad(deg[0]), deg_to_rad(deg[1]), deg_to_rad(deg[2])});
+  }
+  if (m.has("body_rates")) s.w_WB_B = m.optional("body_rates").as_vector3();
+  read_initial_actuator_keys(m, s.actuators);
+  m.finish();
+  return s;
+}
+
+Reference read_reference(const YamlValue& value) {
+  MapReader m(value);
+  std::vector<Waypoint> waypoints;
+  for (const YamlValue& item : m.required("waypoints").as_sequence()) {
+    MapReader w(item);
+    Waypoint wp;
+    wp.t = schedule_time(w.required("t"), waypoints.empty() ? nullptr : &waypoints.back().t);
+    wp.position = w.required("position").as_vector3();
+    w.finish();
+    waypoints.push_back(wp);
+  }
+  std::vector<AttitudeKey> attitude;
+  if (m.has("attitude")) {
+    for (const YamlValue& item : m.optional("attitude").as_sequence()) {
+      MapReader a(item);
+      AttitudeKey key;
+      key.t = schedule_time(a.required("t"), attitude.empty() ? nullptr : &attitude.back().t);
+      if (a.has("roll_deg")) key.attitude.roll = hover_angle(a.optional("roll_deg"));
+      if (a.has("pitch_deg")) key.attitude.pitch = hover_angle(a.optional("pitch_deg"));
+      if (a.has("yaw_deg")) key.attitude.yaw = deg_to_rad(a.optional("yaw_deg").as_double());
+      a.finish();
+      attitude.push_back(key);
+    }
+  } else {
+    attitude.push_back(AttitudeKey{});
+  }
+  m.finish();
+  return Reference(std::move(waypoints), std::move(attitude));
+}
+
+// controller.hover = trim: the trims along the attitude schedule; an attitude without one is bad
+// input, located at its entry of reference.attitude.
+std::shared_ptr<const TrimSchedule> read_trim_schedule(const Vehicle& vehicle,
+                                                       const Reference& reference,
+                                                       const YamlValue& reference_value) {
+  try {
+    return std::make_shared<const TrimSchedule>(vehicle, reference.attitude(), trim_limits(vehicle));
+  } catch (const TrimScheduleError& e) {
+    const YAML::Node entries = reference_value.node["attitude"];
+    if (!entries.IsSequence()) reference_value.fail(e.what());
+    const YamlValue entry{entries[e.key_index()], reference_value.file,
+                          fmt::format("{}.attitude[{}]", reference_value.path, e.key_index())};
+    entry.fail(e.what());
+  }
+}
+
+OpenLoop read_open_loop(const YamlValue& value) {
+  OpenLoop open_loop;
+  for (const YamlValue& item : value.as_sequence()) {
+    MapReader e(item);
+    OpenLoopKey key;
+    const YamlValue t = e.required("t");
+    key.t = schedule_time(t, open_loop.schedule.empty() ? nullptr : &open_loop.schedule.back().t);
+    if (open_loop.schedule.empty() && key.t != 0.0) t.fail(fmt::format("the first entry must be at t = 0 (got {})", key.t));
+    const YamlValue speeds = e.required("rotor_speeds");
+    key.command.rotor_speeds = speeds.as_vector4();
+    for (int i = 0; i < 4; ++i) {
+      if (key.command.rotor_speeds[i] < 0.0) {
+        speeds.fail(fmt::format("element {} must be >= 0 (got {})", i, key.command.rotor_speeds[i]));
+      }
+    }
+    const YamlValue tilts = e.required("tilt_deg");
+    const Eigen::Vector4d deg = tilts.as_vector4();
+    for (int i = 0; i < 4; ++i) {
+      if (!(std::abs(deg[i]) < 90.0)) {
+        tilts.fail(fmt::format("element {} must lie in (-90, 90) degrees (got {})", i, deg[i]));
+      }
+      key.command.tilts[i] = deg_to_rad(deg[i]);
+    }
+    e.finish();
+    open_loop.schedule.push_back(key);
+  }
+  return open_loop;
+}
+
+Scenario read_scenario_tree(const ScenarioDocument& doc) {
+  const YamlValue& root = doc.root;
+  MapReader m(root);
+  Scenario s;
+  s.name = std::filesystem::path(root.file).stem().string();
+  s.vehicle = read_vehicle(section(doc, m, "vehicle"));
+  s.sim = read_sim(m.required("sim"));
+  if (m.has("output")) s.output = read_output(m.optional("output"));
+  if (m.has("initial")) {
+    const YamlValue initial = m.optional("initial");
+    s.initial = read_initial(initial);
+    check_initial_above_ground(initial, s);
+  }
+  // A start outside sim.abort would stop the run at its first step: it is bad input.
+  if (const auto failure = AbortCheck(s.sim.abort).check(s.initial, 0.0)) {
+    (m.has("initial") ? m.optional("initial") : root)
+        .fail(fmt::format("the initial state is outside sim.abort: {}", describe(*failure)));
+  }
+
+  const bool has_open_loop = m.has("open_loop");
+  for (const char* closed_key : {"gains", "reference", "controller"}) {
+    if (has_open_loop && m.has(closed_key)) {
+      m.optional(closed_key).fail("not allowed together with open_loop (a scenario is closed "
+                                  "loop with gains and reference, or open loop)");
+    }
+  }
+  if (has_open_loop) {
+    s.control = read_open_loop(m.optional("open_loop"));
+  } else {
+    if (!m.has("reference") && !m.has("gains")) {
+      root.fail("missing required key: 'reference' and 'gains' (closed loop) or 'open_loop'");
+    }
+    ClosedLoop c;
+    c.gains = read_gains(section(doc, m, "gains"));
+    if (m.has("controller")) c.hover = read_controller(m.optional("controller"));
+    const YamlValue reference = m.required("reference");
+    c.reference = read_reference(reference);
+    if (c.hover == HoverMode::kTrim) c.trim = read_trim_schedule(s.vehicle, c.reference, reference);
+    s.control = std::move(c);
+  }
+  m.finish();
+  return s;
+}
+
+}  // namespace
+
+ScenarioDocument load_scenario_document(const std::string& path,
+                                        const std::vector<Override>& overrides) {
+  ScenarioDocument doc = load_scenario_document(path);
+  apply_overrides(doc, overrides);
+  return doc;
+}
+
+Scenario read_scenario(const ScenarioDocument& doc) {
+  try {
+    return read_scenario_tree(doc);
+  } catch (const KeyPathError& e) {
+    if (doc.overrides.empty()) throw;
+    throw attribute_error(e, doc.overrides);
+  }
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  return read_scenario(load_scenario_document(path, overrides));
+}
+
+std::string effective_config_yaml(const std::string& path, const std::vector<Override>& overrides,
+                                  const std::vector<std::string>& header_comment) {
+  return effective_config_yaml(load_scenario_document(path, overrides), header_comment);
+}
+
+Vehicle load_vehicle(const std::string& path) { return read_vehicle(load_yaml_file(path, "vehicle")); }
+
+Gains load_gains(const std::string& path) { return read_gains(load_yaml_file(path, "gains")); }
+
+Scenario load_scenario_text(std::string_view text, const std::string& virtual_path) {
+  return read_scenario(ScenarioDocument{parse_yaml_text(text, virtual_path, ""), {}, {}, {}});
+}
+
+Vehicle load_vehicle_text(std::string_view text, const std::string& virtual_path) {
+  return read_vehicle(parse_yaml_text(text, virtual_path, "vehicle"));
+}
+
+Gains load_gains_text(std::string_view text, const std::string& virtual_path) {
+  return read_gains(parse_yaml_text(text, virtual_path, "gains"));
+}
+
+namespace {
+
+ConfigKind detect_kind(const YamlValue& root) {
+  if (!root.is_map()) root.fail("expected a map (a scenario, vehicle or gains file)");
+  const MapReader m(root);
+  if (m.has("sim")) return ConfigKind::kScenario;
+  if (m.has("mass")) return ConfigKind::kVehicle;
+  if (m.has("kp_phi")) return ConfigKind::kGains;
+  root.fail("cannot tell what this file is: a scenario has 'sim', a vehicle 'mass', gains 'kp_phi'");
+}
+
+// Validates an already parsed document as what it is; vehicle and gains documents are named by
+// their key prefix, as load_vehicle() and load_gains() name them.
+ConfigKind validate_root(const YamlValue& root) {
+  const ConfigKind kind = detect_kind(root);
+  switch (kind) {
+    case ConfigKind::kScenario: read_scenario(ScenarioDocument{root, {}, {}, {}}); break;
+    case ConfigKind::kVehicle: read_vehicle({root.node, root.file, "vehicle"}); break;
+    case ConfigKind::kGains: read_gains({root.node, root.file, "gains"}); break;
+  }
+  return kind;
+}
+
+}  // namespace
+
+ConfigKind detect_config_kind(const std::string& path) {
+  return detect_kind(load_yaml_file(path, ""));
+}
+
+ConfigKind validate_config_file(const std::string& path) {
+  return validate_root(load_yaml_file(path, ""));
+}
+
+ConfigKind validate_config_text(std::string_view text, const std::string& virtual_path) {
+  return validate_root(parse_yaml_text(text, virtual_path, ""));
+}
+
+}  // namespace tiltsim

@@ -1,0 +1,107 @@
+#include "config/model_keys.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "tiltsim/core/frames.hpp"
+
+namespace tiltsim {
+namespace {
+
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// A [min, max] pair with min < max.
+Range read_range(const YamlValue& v) {
+  if (!v.node.IsSequence()) v.fail("expected [min, max], a sequence of two numbers");
+  if (v.node.size() != 2)
+    v.fail(fmt::format("expected [min, max], two numbers, got {}", v.node.size()));
+  const std::vector<YamlValue> items = v.as_sequence();
+  const Range r{items[0].as_double(), items[1].as_double()};
+  if (!(r.min < r.max)) v.fail(fmt::format("min must be < max (got [{}, {}])", r.min, r.max));
+  return r;
+}
+
+double non_negative(const YamlValue& v) {
+  const double x = v.as_double();
+  if (!(x >= 0.0)) v.fail(fmt::format("must be >= 0 (got {})", x));
+  return x;
+}
+
+}  // namespace
+
+void read_actuator_keys(MapReader& m, ActuatorParams& a) {
+  if (m.has("rotor_speed_limits")) {
+    const YamlValue v = m.optional("rotor_speed_limits");
+    const Range r = read_range(v);
+    if (r.min < 0.0) v.fail(fmt::format("min must be >= 0 rad/s (got {})", r.min));
+    a.min_rotor_speed = r.min;
+    a.max_rotor_speed = r.max;
+  }
+  if (m.has("motor_time_constant"))
+    a.motor_time_constant = non_negative(m.optional("motor_time_constant"));
+  if (m.has("tilt_limits_deg")) {
+    const YamlValue v = m.optional("tilt_limits_deg");
+    const Range r = read_range(v);
+    if (!(r.min > -90.0 && r.max < 90.0)) {
+      v.fail(fmt::format("must lie in (-90, 90) degrees (got [{}, {}])", r.min, r.max));
+    }
+    a.min_tilt = deg_to_rad(r.min);
+    a.max_tilt = deg_to_rad(r.max);
+  }
+  if (m.has("tilt_rate_limit_deg_s")) {
+    const YamlValue v = m.optional("tilt_rate_limit_deg_s");
+    const double rate = v.as_double();
+    if (!(rate > 0.0))
+      v.fail(fmt::format("must be > 0 deg/s (got {}); leave the key out for no limit", rate));
+    a.max_tilt_rate = deg_to_rad(rate);
+  }
+  if (m.has("servo_time_constant"))
+    a.servo_time_constant = non_negative(m.optional("servo_time_constant"));
+  if (m.has("rotor_inertia")) a.rotor_inertia = non_negative(m.optional("rotor_inertia"));
+}
+
+void read_sim_model_keys(MapReader& m, SimSettings& s) {
+  if (m.has("model")) {
+    const YamlValue v = m.optional("model");
+    const auto parsed = dynamics_model_from_name(v.as_string());
+    if (!parsed)
+      v.fail(fmt::format("unknown model '{}' (expected: rigid_body, paper)", v.as_string()));
+    s.model = *parsed;
+  }
+  if (m.has("ground")) s.ground = m.optional("ground").as_bool();
+}
+
+void read_initial_actuator_keys(MapReader& m, ActuatorValues& a) {
+  if (m.has("rotor_speeds")) {
+    const YamlValue v = m.optional("rotor_speeds");
+    a.rotor_speeds = v.as_vector4();
+    for (int i = 0; i < 4; ++i) {
+      if (a.rotor_speeds[i] < 0.0)
+        v.fail(fmt::format("element {} must be >= 0 (got {})", i, a.rotor_speeds[i]));
+    }
+  }
+  if (m.has("tilt_deg")) {
+    const YamlValue v = m.optional("tilt_deg");
+    const Eigen::Vector4d deg = v.as_vector4();
+    for (int i = 0; i < 4; ++i) {
+      if (!(std::abs(deg[i]) < 90.0)) {
+        v.fail(fmt::format("element {} must lie in (-90, 90) degrees (got {})", i, deg[i]));
+      }
+      a.tilts[i] = deg_to_rad(deg[i]);
+    }
+  }
+}
+
+void check_initial_above_ground(const YamlValue& initial, const Scenario& scenario) {
+  if (!scenario.sim.ground || scenario.initial.p_WB.z() >= 0.0) return;
+  MapReader m(initial);
+  m.required("position")
+      .fail(fmt::format("z must be >= 0 with sim.ground: true, the ground is at z = 0 (got {})",
+                        scenario.initial.p_WB.z()));
+}
+
+}  // namespace tiltsim

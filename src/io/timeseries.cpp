@@ -1,0 +1,62 @@
+#include "tiltsim/io/timeseries.hpp"
+
+#include <array>
+
+namespace tiltsim {
+namespace {
+constexpr std::size_t kStateColumns = 21;
+constexpr std::size_t kReferenceColumns = 6;
+constexpr std::size_t kCommandColumns = 8;
+}  // namespace
+
+std::vector<std::string> timeseries_columns(bool closed_loop, bool commands) {
+  std::vector<std::string> columns = {
+      "t",  "x",  "y",  "z",  "vx", "vy", "vz", "roll_deg", "pitch_deg", "yaw_deg", "p", "q", "r",
+      "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
+  if (closed_loop) {
+    for (const char* c : {"x_ref", "y_ref", "z_ref", "roll_ref_deg", "pitch_ref_deg", "yaw_ref_deg"})
+      columns.emplace_back(c);
+  }
+  if (commands) {
+    for (const char* c : {"w1_cmd", "w2_cmd", "w3_cmd", "w4_cmd", "tilt1_cmd_deg", "tilt2_cmd_deg",
+                          "tilt3_cmd_deg", "tilt4_cmd_deg"})
+      columns.emplace_back(c);
+  }
+  return columns;
+}
+
+TimeseriesSink::TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands)
+    : writer_(writer), closed_loop_(closed_loop), commands_(commands) {
+  writer_.header(timeseries_columns(closed_loop_, commands_));
+}
+
+void TimeseriesSink::write(const Sample& sample) {
+  const State& s = *sample.state;
+  const ActuatorValues& u = *sample.applied;
+  const EulerAngles e = euler_from_quaternion(s.q_WB);
+  std::array<double, kStateColumns + kReferenceColumns + kCommandColumns> v = {
+      sample.t,
+      s.p_WB.x(), s.p_WB.y(), s.p_WB.z(),
+      s.v_WB.x(), s.v_WB.y(), s.v_WB.z(),
+      rad_to_deg(e.roll), rad_to_deg(e.pitch), rad_to_deg(e.yaw),
+      s.w_WB_B.x(), s.w_WB_B.y(), s.w_WB_B.z(),
+      u.rotor_speeds[0], u.rotor_speeds[1], u.rotor_speeds[2], u.rotor_speeds[3],
+      rad_to_deg(u.tilts[0]), rad_to_deg(u.tilts[1]), rad_to_deg(u.tilts[2]), rad_to_deg(u.tilts[3])};
+  std::size_t count = kStateColumns;
+  if (closed_loop_ && sample.reference != nullptr) {
+    const ReferenceSample& r = *sample.reference;
+    v[count++] = r.p.x();
+    v[count++] = r.p.y();
+    v[count++] = r.p.z();
+    v[count++] = rad_to_deg(r.attitude.roll);
+    v[count++] = rad_to_deg(r.attitude.pitch);
+    v[count++] = rad_to_deg(wrap_angle(r.attitude.yaw));
+  }
+  if (commands_ && sample.command != nullptr) {
+    for (int i = 0; i < 4; ++i) v[count++] = sample.command->rotor_speeds[i];
+    for (int i = 0; i < 4; ++i) v[count++] = rad_to_deg(sample.command->tilts[i]);
+  }
+  writer_.row(v.data(), count);
+}
+
+}  // namespace tiltsim

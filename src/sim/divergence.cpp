@@ -1,0 +1,79 @@
+#include "tiltsim/sim/divergence.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "tiltsim/core/frames.hpp"
+
+namespace tiltsim {
+
+AbortCheck::AbortCheck(const AbortLimits& limits)
+    : limits_(limits), cos_max_tilt_(std::cos(deg_to_rad(limits.max_tilt_deg))) {}
+
+std::optional<RunFailure> AbortCheck::check(const State& s, double t) const {
+  // Every component, in the CSV's order and with its column name (a tilt that is not finite in
+  // radians is not finite in degrees either).
+  static constexpr const char* kNames[] = {
+      "x",  "y",  "z",  "vx", "vy", "vz", "qx", "qy", "qz", "qw", "p", "q", "r",
+      "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
+  const double values[] = {
+      s.p_WB.x(),   s.p_WB.y(),  s.p_WB.z(),   s.v_WB.x(),
+      s.v_WB.y(),   s.v_WB.z(),  s.q_WB.x(),   s.q_WB.y(),
+      s.q_WB.z(),   s.q_WB.w(),  s.w_WB_B.x(), s.w_WB_B.y(),
+      s.w_WB_B.z(),
+      s.actuators.rotor_speeds[0], s.actuators.rotor_speeds[1],
+      s.actuators.rotor_speeds[2], s.actuators.rotor_speeds[3],
+      s.actuators.tilts[0], s.actuators.tilts[1],
+      s.actuators.tilts[2], s.actuators.tilts[3],
+  };
+  static_assert(std::size(kNames) == std::size(values), "a name for every component");
+  // v - v is 0 for a finite v and NaN for an infinite or NaN one, so the sum is 0 exactly when
+  // every component is finite: one test per step; the names are looked at only on failure.
+  double probe = 0.0;
+  for (const double v : values) probe += v - v;
+  if (!(probe == 0.0)) {
+    for (std::size_t i = 0; i < std::size(values); ++i) {
+      if (!std::isfinite(values[i])) return RunFailure{t, kNames[i], values[i], "", 0.0};
+    }
+  }
+  // Tilt from vertical: cos(tilt) = z_W . R_WB z_B = R_WB(2,2) = 1 - 2 (qx^2 + qy^2) for a unit
+  // quaternion. Compared as cosines (no acos per step); the angle is computed only on failure.
+  // max_tilt_deg = 180 gives cos = -1, which no state goes below: the check is off.
+  const double cos_tilt = 1.0 - 2.0 * (s.q_WB.x() * s.q_WB.x() + s.q_WB.y() * s.q_WB.y());
+  if (cos_tilt < cos_max_tilt_) {
+    const double tilt_deg = rad_to_deg(std::acos(std::max(-1.0, cos_tilt)));
+    return RunFailure{t, "body_tilt_deg", tilt_deg, "sim.abort.max_tilt_deg", limits_.max_tilt_deg};
+  }
+  static constexpr const char* kRateNames[] = {"p", "q", "r"};
+  for (int i = 0; i < 3; ++i) {
+    const double rate = s.w_WB_B[i];  // [rad/s]
+    if (std::abs(rate) > limits_.max_rate) {
+      return RunFailure{t, kRateNames[i], rate, "sim.abort.max_rate", limits_.max_rate};
+    }
+  }
+  if (s.p_WB.z() < limits_.min_altitude) {
+    return RunFailure{t, "z", s.p_WB.z(), "sim.abort.min_altitude", limits_.min_altitude};
+  }
+  return std::nullopt;
+}
+
+std::string describe(const RunFailure& f) {
+  if (f.limit_key.empty()) {
+    // fmt prints a NaN's sign bit ("-nan"), which means nothing to the user.
+    return fmt::format("{} became non-finite ({})", f.variable,
+                       std::isnan(f.value) ? std::string("nan") : fmt::format("{}", f.value));
+  }
+  if (f.limit_key == "sim.abort.min_altitude") {
+    return fmt::format("{} = {} is below {} = {}", f.variable, f.value, f.limit_key, f.limit);
+  }
+  if (f.limit_key == "sim.abort.max_rate") {
+    return fmt::format("|{}| = {} exceeds {} = {}", f.variable, std::abs(f.value), f.limit_key,
+                       f.limit);
+  }
+  return fmt::format("{} = {} exceeds {} = {}", f.variable, f.value, f.limit_key, f.limit);
+}
+
+}  // namespace tiltsim

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# scripts/sweep_gains.sh on a small grid: row count, columns, values, failing runs recorded with
+# their exit code, resume (a rerun runs nothing; a removed run is redone), jobs.txt replayable, and
+# both executors (GNU parallel and xargs -P).
+#   tests/cli/sweep_test.sh TILTSIM
+set -uo pipefail
+export TILTSIM="$1"
+source "$(dirname "$0")/../support/lib.sh"
+SWEEP="$ROOT/scripts/sweep_gains.sh"
+# Without ground contact, so that kp_theta = 200000 ends in a non-finite state (exit 1).
+SCENARIO="$ROOT/tests/data/paper_pitch18_no_ground.yaml"
+# 3 x 2 x 1 = 6 runs, 1.5 s of flight each. kp_theta = -1 is rejected by the loader (exit 2);
+# kp_theta = 200000 diverges (vx becomes NaN at t = 1.221 s, exit 1); 2000 is the shipped value.
+grid=(gains.kp_theta=-1,2000,200000 gains.kd_theta=100:120:20 sim.duration=1.5)
+col() { awk -F, -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i; next } { print $k }' "$1"; }
+
+run_sweep() {  # DIR RUNNER
+  TILTSIM_SWEEP_RUNNER="$2" "$SWEEP" "$SCENARIO" -o "$1" -j 2 "${grid[@]}" >"$WORK/sweep.out" 2>&1
+}
+
+for runner in parallel xargs; do
+  if [[ $runner == parallel ]] && ! command -v parallel >/dev/null 2>&1; then
+    echo "note: GNU parallel not installed; its executor is not exercised"; continue
+  fi
+  D="$WORK/sweep-$runner"
+  check "$runner: sweep completes despite failing runs" run_sweep "$D" "$runner"
+  S="$D/summary.csv"
+  check "$runner: summary.csv has a header and 6 rows" [ "$(wc -l <"$S")" = 7 ]
+  check "$runner: header starts with the swept keys (full names), then exit_code" \
+    [ "$(head -n 1 "$S" | cut -d, -f1-4)" = "gains.kp_theta,gains.kd_theta,sim.duration,exit_code" ]
+  check "$runner: header continues with the run summary fields" \
+    grep -q '^gains.kp_theta,gains.kd_theta,sim.duration,exit_code,scenario,control,integrator,.*,rms_position_error_m,.*,settling_time_s,.*,time_at_rotor_limit_s,wall_time_s$' "$S"
+  check "$runner: every row has as many fields as the header" \
+    awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$S"
+  check "$runner: rows in grid order (first key slowest)" \
+    [ "$(cut -d, -f1-2 "$S" | tail -n +2 | tr '\n' ' ')" = "-1,100 -1,120 2000,100 2000,120 200000,100 200000,120 " ]
+  check "$runner: exit codes recorded (2 rejected, 0 ok, 1 diverged)" \
+    [ "$(col "$S" exit_code | tr '\n' ' ')" = "2 2 0 0 1 1 " ]
+  check "$runner: diverged runs say so, with a time inside the run" \
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "diverged") d = i; if ($i == "diverged_t_s") t = i }; next }
+             NR <= 5 { if ($d == "true" || $t != "") bad = 1; next }
+             { if ($d != "true" || !($t > 0 && $t < 1.5)) bad = 1 } END { exit bad }' "$S"
+  check "$runner: ok runs ran the swept duration" [ "$(col "$S" t_end_s | sed -n 3p)" = 1.5 ]
+  check "$runner: rejected runs have no metrics" [ -z "$(col "$S" rms_position_error_m | sed -n 1p)" ]
+  check "$runner: one CSV and one summary per run that started" \
+    [ "$(ls "$D"/runs/ | grep -c '[0-9]\.csv$')" = 4 -a "$(ls "$D"/runs/ | grep -c 'summary\.csv$')" = 4 ]
+  check "$runner: one exit file per run" [ "$(ls "$D"/runs/*.exit | wc -l)" = 6 ]
+  check "$runner: the rejected run's log names the argument" \
+    grep -q -- '--set gains.kp_theta=-1: gains.kp_theta: must be >= 0' "$D/runs/gains.kp_theta=-1__gains.kd_theta=100__sim.duration=1.5.log"
+  check "$runner: jobs.txt has one tiltsim run line per run" \
+    [ "$(grep -c "^'$TILTSIM' run '$SCENARIO' --set " "$D/jobs.txt")" = 6 ]
+  check "$runner: pending.txt is empty after the sweep" [ ! -s "$D/pending.txt" ]
+done
+
+D="$WORK/sweep-xargs"
+S="$D/summary.csv"
+cp "$S" "$WORK/summary.first"
+ok_csv="$D/runs/gains.kp_theta=2000__gains.kd_theta=100__sim.duration=1.5.csv"
+stamp="$(stat -c %Y.%N "$ok_csv")"
+check "resume: rerun succeeds" run_sweep "$D" xargs
+check "resume: nothing left to do" grep -q '6 runs (0 to do, 6 complete)' "$WORK/sweep.out"
+check "resume: complete runs untouched" [ "$(stat -c %Y.%N "$ok_csv")" = "$stamp" ]
+check "resume: the summary's metrics are unchanged" \
+  cmp <(cut -d, -f1-29 "$WORK/summary.first") <(cut -d, -f1-29 "$S")
+rm "$D/runs/gains.kp_theta=2000__gains.kd_theta=120__sim.duration=1.5.exit"
+check "resume: a run without its exit file is redone" run_sweep "$D" xargs
+check "resume: exactly that one" grep -q '6 runs (1 to do, 5 complete)' "$WORK/sweep.out"
+check "resume: summary again complete" [ "$(col "$S" exit_code | tr '\n' ' ')" = "2 2 0 0 1 1 " ]
+
+# jobs.txt runs on its own (as on another machine or in a Slurm array task), then --no-run collects.
+E="$WORK/external"
+check "--no-run writes the job list only" bash -c "'$SWEEP' '$SCENARIO' -o '$E' --no-run ${grid[*]} >/dev/null"
+check "--no-run ran nothing" [ -z "$(ls "$E/runs")" ]
+check "--no-run: all 6 pending" [ "$(wc -l <"$E/pending.txt")" = 6 ]
+for n in 1 2 3 4 5 6; do sed -n "${n}p" "$E/jobs.txt" | bash; done   # as a Slurm array would
+check "--no-run collects the runs done elsewhere" bash -c "'$SWEEP' '$SCENARIO' -o '$E' --no-run ${grid[*]} >/dev/null"
+check "the collected summary matches the local sweep's" cmp <(cut -d, -f1-29 "$E/summary.csv") <(cut -d, -f1-29 "$S")
+
+# Arguments
+expect_exit "no KEY=VALUES: usage error" 2 "$SWEEP" "$SCENARIO" -o "$WORK/x"
+expect_exit "bad range: usage error" 2 "$SWEEP" "$SCENARIO" -o "$WORK/x" gains.kp_x=3:1:1
+expect_exit "bad -j: usage error" 2 "$SWEEP" "$SCENARIO" -o "$WORK/x" -j 0 gains.kp_x=3
+expect_exit "missing scenario: usage error" 2 "$SWEEP" "$WORK/nosuch.yaml" -o "$WORK/x" gains.kp_x=3
+check "a range expands inclusively without float noise" bash -c \
+  "'$SWEEP' '$SCENARIO' -o '$WORK/r' --no-run gains.kp_x=0.1:0.3:0.1 'initial.position=[0,0,0],[0.1,0.05,0]' >/dev/null && \
+   [ \"\$(cut -d, -f1 '$WORK/r/summary.csv' | tail -n +2 | tr '\n' ' ')\" = '0.1 0.1 0.2 0.2 0.3 0.3 ' ] && \
+   grep -q '^0.1,\"\[0,0,0\]\",' '$WORK/r/summary.csv'"
+
+finish

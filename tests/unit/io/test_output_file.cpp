@@ -1,0 +1,92 @@
+// OutputFile: temporary + rename for regular files, direct writes for devices, refusals.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/io/output_file.hpp"
+
+using namespace tiltsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
+    path = fs::temp_directory_path() /
+           ("tiltsim_out_" + std::to_string(static_cast<long>(::getpid())));
+    fs::create_directories(path);
+  }
+  ~ScratchDir() { fs::remove_all(path); }
+  std::size_t entries() const {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(path), fs::directory_iterator()));
+  }
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("a regular output appears under its name only at commit") {
+  ScratchDir dir;
+  const fs::path out = dir.path / "out.csv";
+  OutputFile file(out.string());
+  REQUIRE(file.temp_path() ==
+          out.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
+  std::fputs("a,b\n", file.get());
+  std::fflush(file.get());
+  CHECK_FALSE(fs::exists(out));
+  CHECK(fs::exists(file.temp_path()));
+  file.commit();
+  CHECK(slurp(out) == "a,b\n");
+  CHECK(dir.entries() == 1);  // the temporary is gone
+}
+
+TEST_CASE("an output destroyed without commit leaves nothing, and an old file untouched") {
+  ScratchDir dir;
+  const fs::path out = dir.path / "out.csv";
+  { std::ofstream(out) << "previous\n"; }
+  {
+    OutputFile file(out.string());
+    std::fputs("half a row", file.get());
+  }
+  CHECK(slurp(out) == "previous\n");
+  CHECK(dir.entries() == 1);
+}
+
+TEST_CASE("a device target is written directly: /dev/null works, /dev/full fails at commit") {
+  {
+    OutputFile file("/dev/null");
+    CHECK(file.temp_path().empty());
+    std::fputs("x\n", file.get());
+    file.commit();
+  }
+  OutputFile full("/dev/full");
+  CHECK(full.temp_path().empty());
+  std::fputs("x\n", full.get());
+  CHECK_THROWS_WITH(full.commit(), "/dev/full: write failed: No space left on device");
+  // The device node is still a device (renaming a file onto it would have replaced it).
+  CHECK(fs::is_character_file("/dev/full"));
+}
+
+TEST_CASE("a directory or a missing directory as target is refused at open") {
+  ScratchDir dir;
+  CHECK_THROWS_WITH(OutputFile(dir.path.string()),
+                    dir.path.string() + ": cannot open for writing: is a directory");
+  const std::string missing = (dir.path / "no" / "out.csv").string();
+  CHECK_THROWS_WITH(OutputFile(missing),
+                    missing + ": cannot open for writing: No such file or directory");
+  CHECK(dir.entries() == 0);
+}
