@@ -1,5 +1,6 @@
 #include "batch_command.hpp"
 
+#include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,7 +9,9 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <new>
@@ -29,6 +32,13 @@ constexpr int kInternalError = 3;  // a job that threw, or whose worker died bef
 struct Job {
   long line = 0;  // 1-based line in the jobs file
   RunOptions options;
+  std::string output;  // the CSV it writes: -o, else <scenario name>.csv as `tiltsim run` names it
+};
+
+// Where a finished job is recorded (--status, --logs); shared by the workers.
+struct JobRecords {
+  int status_fd = -1;  // the --status file, opened for appending; -1: none
+  bool logs = false;   // each job's stderr to log_path(job)
 };
 
 // Every job of the file, each line parsed as `tiltsim run` arguments. Throws InputError, located
@@ -70,6 +80,9 @@ std::vector<Job> read_jobs(const std::string& path, bool quiet) {
       throw InputError(fmt::format(
           "{}:{}:1: --output: a batch job cannot write its CSV to stdout (give a file)", path, line));
     }
+    job.output = job.options.output_path.empty()
+                     ? std::filesystem::path(job.options.scenario_path).stem().string() + ".csv"
+                     : job.options.output_path;
     claim(job.options.output_path, "--output", line);
     claim(job.options.summary_path, "--summary", line);
     claim(job.options.dump_config_path, "--dump-config", line);
@@ -95,16 +108,61 @@ int run_job(const std::string& jobs_path, const Job& job) {
   return code;
 }
 
+// The job's log with --logs: its CSV's path with ".csv" replaced by ".log" (".log" appended to any
+// other name).
+std::string log_path(const Job& job) {
+  const std::string& out = job.output;
+  const bool csv = out.size() > 4 && out.compare(out.size() - 4, 4, ".csv") == 0;
+  return (csv ? out.substr(0, out.size() - 4) : out) + ".log";
+}
+
+// Runs one job with its records: its stderr in its log (--logs; a failure is also named, with its
+// log, on the batch's stderr), then one status line "LINE EXIT OUTPUT" (--status), written by one
+// write(2) to a file opened with O_APPEND, so the workers' lines never interleave.
+int run_and_record(const std::string& jobs_path, const Job& job, const JobRecords& records) {
+  int saved_stderr = -1;
+  if (records.logs) {
+    const int log = ::open(log_path(job).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log < 0) {
+      std::fprintf(stderr, "tiltsim: batch: %s:%ld: cannot write the log %s: %s\n",
+                   jobs_path.c_str(), job.line, log_path(job).c_str(), std::strerror(errno));
+    } else {
+      std::fflush(stderr);
+      saved_stderr = ::dup(STDERR_FILENO);
+      ::dup2(log, STDERR_FILENO);
+      ::close(log);
+    }
+  }
+  const int code = run_job(jobs_path, job);
+  if (saved_stderr >= 0) {
+    std::fflush(stderr);
+    ::dup2(saved_stderr, STDERR_FILENO);
+    ::close(saved_stderr);
+    if (code != 0) {
+      std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d (stderr in %s)\n", jobs_path.c_str(),
+                   job.line, code, log_path(job).c_str());
+    }
+  }
+  if (records.status_fd >= 0) {
+    const std::string line = fmt::format("{} {} {}\n", job.line, code, job.output);
+    if (::write(records.status_fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
+      std::fprintf(stderr, "tiltsim: batch: %s:%ld: cannot write the status line: %s\n",
+                   jobs_path.c_str(), job.line, std::strerror(errno));
+    }
+  }
+  return code;
+}
+
 // The jobs' exit codes, each worker taking the next unstarted job from a counter shared by all
 // (an anonymous shared mapping: the workers are forked, not exec'd, and the program has no
 // threads). A job whose worker died keeps kInternalError.
 std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
-                                int workers) {
+                                int workers, const JobRecords& records) {
   const std::size_t n = jobs.size();
   std::vector<int> codes(n, kInternalError);
   // Here, one job after another: one worker, or no shared memory or no fork to be had.
   auto run_here = [&](int* out) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = run_job(jobs_path, jobs[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = run_and_record(jobs_path, jobs[i], records);
   };
   if (workers <= 1) {
     run_here(codes.data());
@@ -129,7 +187,7 @@ std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<
     const pid_t pid = ::fork();
     if (pid == 0) {
       for (long i; (i = shared->next.fetch_add(1)) < static_cast<long>(n);) {
-        shared_codes[i] = run_job(jobs_path, jobs[static_cast<std::size_t>(i)]);
+        shared_codes[i] = run_and_record(jobs_path, jobs[static_cast<std::size_t>(i)], records);
       }
       std::fflush(nullptr);
       ::_exit(0);
@@ -164,6 +222,12 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("-q,--quiet", options.quiet,
                 "As -q on every job (no summary lines), and no batch summary line");
+  cmd->add_option("--status", options.status_path,
+                  "Record each job as it ends: one line 'LINE EXIT OUTPUT' (its line in JOBS, its "
+                  "exit code, the CSV it wrote) appended to FILE, which is emptied first; a job "
+                  "not listed did not finish");
+  cmd->add_flag("--logs", options.logs,
+                "Each job's stderr to its own file: its CSV's path with .csv replaced by .log");
   return cmd;
 }
 
@@ -179,7 +243,19 @@ int batch_command(const BatchOptions& options) {
   const int asked = options.workers > 0 ? options.workers : static_cast<int>(cores);
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked),
                                                             std::max<std::size_t>(jobs.size(), 1)));
-  const std::vector<int> codes = run_on_workers(options.jobs_path, jobs, workers);
+  JobRecords records;
+  records.logs = options.logs;
+  if (!options.status_path.empty()) {
+    records.status_fd = ::open(options.status_path.c_str(),
+                               O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+    if (records.status_fd < 0) {
+      std::fprintf(stderr, "tiltsim: error: --status: %s: %s\n", options.status_path.c_str(),
+                   std::strerror(errno));
+      return 2;
+    }
+  }
+  const std::vector<int> codes = run_on_workers(options.jobs_path, jobs, workers, records);
+  if (records.status_fd >= 0) ::close(records.status_fd);
   long ok = 0, failed = 0, bad = 0, internal = 0;
   int exit_code = 0;
   for (const int code : codes) {

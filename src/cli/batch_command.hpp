@@ -3,6 +3,8 @@
 // worker processes forked once (-j, default: the number of cores), each taking the next job as it
 // finishes one, so a sweep pays the program's start once per worker instead of once per run. Each
 // job writes what `tiltsim run` with its arguments writes, byte for byte.
+// --status FILE records each finished job as it ends (so an interrupted batch shows what finished);
+// --logs sends each job's stderr to a file beside its CSV.
 // Exit code: the largest of the jobs' (0 ok, 1 a run failed, 2 bad input, 3 internal error); 2 with
 // nothing run when a line of the jobs file is malformed.
 #pragma once
@@ -17,6 +19,8 @@ struct BatchOptions {
   std::string jobs_path;
   int workers = 0;     // -j: 0 = the number of cores
   bool quiet = false;  // -q: as -q on every job, and no batch summary line
+  std::string status_path;  // --status: one line "LINE EXIT OUTPUT" per finished job ("": none)
+  bool logs = false;        // --logs: each job's stderr to its output path, .csv -> .log
 };
 
 CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options);

@@ -73,6 +73,27 @@ expect_stderr "mixed: counts" "2 ok, 1 failed (exit 1), 1 bad input (exit 2)"
 printf '%s\n' "$S/roll_hover.yaml -o $WORK/n1.csv" "$NG -o $WORK/n2.csv --set gains.kp_theta=200000" >"$WORK/fail.txt"
 expect_exit "a failed run only: exit 1" 1 "$T" batch "$WORK/fail.txt"
 
+# --status FILE: a line "LINE EXIT OUTPUT" per finished job (ok, diverged, bad input); --logs: each
+# job's stderr beside its CSV (.csv -> .log), the failures still named on the batch's stderr.
+rm -f "$WORK"/m[1-4].csv
+expect_exit "--status --logs: mixed, exit 2" 2 "$T" batch "$WORK/mixed.txt" -j 2 --status "$WORK/mixed.status" --logs
+check "--status: one line per job: line, exit code, output" \
+  [ "$(sort -n "$WORK/mixed.status")" = "1 0 $WORK/m1.csv"$'\n'"2 1 $WORK/m2.csv"$'\n'"3 2 $WORK/m3.csv"$'\n'"4 0 $WORK/m4.csv" ]
+check "--status: the CSVs are written as without it" test -s "$WORK/m1.csv" -a -s "$WORK/m2.csv" -a -s "$WORK/m4.csv"
+expect_in "--logs: the ok job's summary line in its log" "$WORK/m1.log" "tiltsim: roll_hover -> $WORK/m1.csv"
+expect_in "--logs: the diverged job's error in its log" "$WORK/m2.log" "run failed at t = "
+expect_in "--logs: the bad job's error in its log" "$WORK/m3.log" "--set gains.kp_phi=-1: gains.kp_phi: must be >= 0"
+expect_stderr "--logs: the failed job named with its log" "tiltsim: batch: $WORK/mixed.txt:2: exit 1 (stderr in $WORK/m2.log)"
+check_not "--logs: the jobs' messages are not on the batch's stderr" grep -q "run failed at t = " "$WORK/err"
+expect_stderr "--logs: the batch line still on stderr" "2 ok, 1 failed (exit 1), 1 bad input (exit 2)"
+expect_exit "--status on a second batch: exit 1" 1 "$T" batch "$WORK/fail.txt" --status "$WORK/mixed.status"
+check "--status: the file is emptied first" \
+  [ "$(sort -n "$WORK/mixed.status")" = "1 0 $WORK/n1.csv"$'\n'"2 1 $WORK/n2.csv" ]
+rm -f "$WORK"/n[12].csv
+expect_exit "--status in a missing directory: exit 2" 2 "$T" batch "$WORK/fail.txt" --status "$WORK/nodir/s.txt"
+expect_stderr "--status in a missing directory: message" "--status: $WORK/nodir/s.txt: No such file or directory"
+expect_no_file "--status in a missing directory: nothing run" "$WORK/n1.csv"
+
 # Malformed jobs files: located, exit 2, nothing run.
 bad_file() {  # NAME LINE-TEXT EXPECTED-MESSAGE
   printf '%s\n' "$S/hover.yaml -o $WORK/x1.csv" "$2" >"$WORK/bad.txt"
