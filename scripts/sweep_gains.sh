@@ -13,14 +13,17 @@
 #                   sbatch --array=1-$(wc -l < DIR/jobs.txt) ... with
 #                   sed -n "${SLURM_ARRAY_TASK_ID}p" DIR/jobs.txt | bash
 #   pending.txt   the lines of jobs.txt whose run is not complete (when this script ends)
+#   batch.txt     the runs to do when the script started, as a `tiltsim batch` jobs file
 #   runs/NAME.csv, NAME.summary.csv, NAME.yaml (effective configuration), NAME.log (stderr),
 #   NAME.exit     (the run's exit code; its presence marks the run complete)
 #   summary.csv   one row per run, in grid order: the swept keys (full dotted names), exit_code,
 #                 then the fields of `tiltsim run --summary` (empty for a run that wrote none)
 #
-# Runs N at a time (default: all cores) with GNU parallel if installed, else xargs -P
-# (TILTSIM_SWEEP_RUNNER=parallel|xargs forces one). A rerun skips complete runs (exit code 0, 1 or 2
-# recorded); a failing run is recorded with its exit code and never stops the sweep.
+# Runs the runs to do with `tiltsim batch DIR/batch.txt -j N --status DIR/batch.status --logs`
+# (N workers, default: all cores): one process start per worker, not per run. batch.status gets a
+# line per run as it ends, so a sweep that was interrupted (killed, the machine rebooted) knows on
+# its next start which runs finished. A rerun skips complete runs (exit code 0, 1 or 2 recorded); a
+# failing run is recorded with its exit code and never stops the sweep.
 # --no-run: write jobs.txt and pending.txt and collect summary.csv from the complete runs; run
 # nothing (use after running jobs.txt elsewhere).
 # Binary: $TILTSIM, else tiltsim on PATH, else build/tiltsim.
@@ -28,7 +31,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/tiltsim_bin.sh"
 
-usage() { sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,33p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "sweep_gains: error: $*" >&2; exit 2; }
 
 scenario="" outdir="" jobs="" no_run=0
@@ -92,6 +95,14 @@ expand() {
 # q VALUE: sets Q to VALUE single-quoted for the shell. cell VALUE: sets C to VALUE as a CSV cell.
 # (Variables rather than $(...), which would fork once per call.)
 q() { Q="'${1//\'/\'\\\'\'}'"; }
+# b VALUE: sets B to VALUE quoted for a `tiltsim batch` line (CLI11 takes ', " or ` as quotes).
+b() {
+  local c
+  for c in "'" '"' '`'; do
+    [[ "$1" == *"$c"* ]] || { B="$c$1$c"; return; }
+  done
+  die "value '$1' holds all three quote characters"
+}
 cell() { if [[ "$1" == *[,\"]* ]]; then C="\"${1//\"/\"\"}\""; else C="$1"; fi; }
 
 # all_values holds every key's values back to back; key i's start at offsets[i].
@@ -131,6 +142,19 @@ for ((r = 0; r < total; r++)); do
   done
 done
 
+# The exit codes of the runs that `tiltsim batch` finished (DIR/batch.status, "LINE EXIT OUTPUT"
+# per run), as NAME.exit files; also those of a batch that was interrupted before it was collected.
+collect_status() {
+  local status="$outdir/batch.status" line code out
+  [[ -f "$status" ]] || return 0
+  while read -r line code out; do
+    [[ "$code" =~ ^[0-9]+$ && "$out" == "$outdir/runs/"*.csv ]] || continue
+    printf '%s\n' "$code" >"${out%.csv}.exit.tmp" && mv "${out%.csv}.exit.tmp" "${out%.csv}.exit"
+  done <"$status"
+  rm -f "$status"
+}
+collect_status
+
 # The job list, and the runs still to do.
 complete() {
   local code=""
@@ -139,13 +163,18 @@ complete() {
 }
 : >"$outdir/jobs.txt.tmp"
 : >"$outdir/pending.txt.tmp"
+: >"$outdir/batch.txt.tmp"
 pending=0
 for ((r = 0; r < total; r++)); do
   base="$outdir/runs/${run_names[$r]}"
   q "$tiltsim"; line="$Q run"
   q "$scenario"; line+=" $Q"
+  b "$scenario"; batch_line="$B"
   IFS=$'\x1f' read -r -a vals <<<"${run_values[$r]}"
-  for i in "${!keys[@]}"; do q "${keys[$i]}=${vals[$i]}"; line+=" --set $Q"; done
+  for i in "${!keys[@]}"; do
+    q "${keys[$i]}=${vals[$i]}"; line+=" --set $Q"
+    b "${keys[$i]}=${vals[$i]}"; batch_line+=" --set $B"
+  done
   q "$base"; qb="${Q%\'}"  # quoted, open at the end: $qb.csv' etc.
   line+=" -q -o $qb.csv' --summary $qb.summary.csv' --dump-config $qb.yaml' 2>$qb.log'"
   line+="; echo \$? >$qb.exit.tmp' && mv $qb.exit.tmp' $qb.exit'"
@@ -153,23 +182,24 @@ for ((r = 0; r < total; r++)); do
   run_lines[$r]="$line"
   if ! complete "$base"; then
     printf '%s\n' "$line" >>"$outdir/pending.txt.tmp"
+    b "$base.csv"; batch_line+=" -q -o $B"
+    b "$base.summary.csv"; batch_line+=" --summary $B"
+    b "$base.yaml"; batch_line+=" --dump-config $B"
+    printf '%s\n' "$batch_line" >>"$outdir/batch.txt.tmp"
     pending=$((pending + 1))
     [[ $no_run -eq 1 ]] || rm -f "$base.csv" "$base.summary.csv" "$base.yaml" "$base.exit"
   fi
 done
 mv "$outdir/jobs.txt.tmp" "$outdir/jobs.txt"
 mv "$outdir/pending.txt.tmp" "$outdir/pending.txt"
+mv "$outdir/batch.txt.tmp" "$outdir/batch.txt"
 
 echo "sweep_gains: $total runs ($pending to do, $((total - pending)) complete) under $outdir; binary $tiltsim"
 if [[ $pending -gt 0 && $no_run -eq 0 ]]; then
-  runner="${TILTSIM_SWEEP_RUNNER:-}"
-  if [[ -z "$runner" ]]; then command -v parallel >/dev/null 2>&1 && runner=parallel || runner=xargs; fi
-  echo "sweep_gains: running $pending with $runner on $jobs cores"
-  case "$runner" in
-    parallel) parallel --will-cite -j "$jobs" <"$outdir/pending.txt" || true ;;
-    xargs) tr '\n' '\0' <"$outdir/pending.txt" | xargs -0 -n 1 -P "$jobs" bash -c || true ;;
-    *) die "TILTSIM_SWEEP_RUNNER must be parallel or xargs (got '$runner')" ;;
-  esac
+  echo "sweep_gains: running $pending with tiltsim batch on $jobs workers"
+  # Exit 1 or 2 when a run failed; each run's code is in batch.status.
+  "$tiltsim" batch "$outdir/batch.txt" -j "$jobs" -q --status "$outdir/batch.status" --logs || true
+  collect_status
 fi
 
 # DIR/summary.csv: keys, exit code, then the run summary fields.

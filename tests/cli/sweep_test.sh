@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/sweep_gains.sh on a small grid: row count, columns, values, failing runs recorded with
-# their exit code, resume (a rerun runs nothing; a removed run is redone), jobs.txt replayable, and
-# both executors (GNU parallel and xargs -P).
+# their exit code, resume (a rerun runs nothing; a removed run is redone; an interrupted sweep
+# keeps what finished), jobs.txt replayable, on one `tiltsim batch` worker and on two.
 #   tests/cli/sweep_test.sh TILTSIM
 set -uo pipefail
 export TILTSIM="$1"
@@ -14,16 +14,14 @@ SCENARIO="$ROOT/tests/data/paper_pitch18_no_ground.yaml"
 grid=(gains.kp_theta=-1,2000,200000 gains.kd_theta=100:120:20 sim.duration=1.5)
 col() { awk -F, -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i; next } { print $k }' "$1"; }
 
-run_sweep() {  # DIR RUNNER
-  TILTSIM_SWEEP_RUNNER="$2" "$SWEEP" "$SCENARIO" -o "$1" -j 2 "${grid[@]}" >"$WORK/sweep.out" 2>&1
+run_sweep() {  # DIR WORKERS
+  "$SWEEP" "$SCENARIO" -o "$1" -j "$2" "${grid[@]}" >"$WORK/sweep.out" 2>&1
 }
 
-for runner in parallel xargs; do
-  if [[ $runner == parallel ]] && ! command -v parallel >/dev/null 2>&1; then
-    echo "note: GNU parallel not installed; its executor is not exercised"; continue
-  fi
-  D="$WORK/sweep-$runner"
-  check "$runner: sweep completes despite failing runs" run_sweep "$D" "$runner"
+for workers in 1 2; do
+  runner="-j $workers"
+  D="$WORK/sweep-j$workers"
+  check "$runner: sweep completes despite failing runs" run_sweep "$D" "$workers"
   S="$D/summary.csv"
   check "$runner: summary.csv has a header and 6 rows" [ "$(wc -l <"$S")" = 7 ]
   check "$runner: header starts with the swept keys (full names), then exit_code" \
@@ -50,22 +48,50 @@ for runner in parallel xargs; do
   check "$runner: jobs.txt has one tiltsim run line per run" \
     [ "$(grep -c "^'$TILTSIM' run '$SCENARIO' --set " "$D/jobs.txt")" = 6 ]
   check "$runner: pending.txt is empty after the sweep" [ ! -s "$D/pending.txt" ]
+  check "$runner: the runs went through tiltsim batch" grep -q "running 6 with tiltsim batch on $workers workers" "$WORK/sweep.out"
+  check "$runner: batch.txt holds the 6 runs" [ "$(grep -c "^'$SCENARIO' --set 'gains.kp_theta=" "$D/batch.txt")" = 6 ]
+  check "$runner: the batch status was collected into the exit files" [ ! -e "$D/batch.status" ]
 done
 
-D="$WORK/sweep-xargs"
+D="$WORK/sweep-j2"
 S="$D/summary.csv"
 cp "$S" "$WORK/summary.first"
 ok_csv="$D/runs/gains.kp_theta=2000__gains.kd_theta=100__sim.duration=1.5.csv"
 stamp="$(stat -c %Y.%N "$ok_csv")"
-check "resume: rerun succeeds" run_sweep "$D" xargs
+check "resume: rerun succeeds" run_sweep "$D" 2
 check "resume: nothing left to do" grep -q '6 runs (0 to do, 6 complete)' "$WORK/sweep.out"
 check "resume: complete runs untouched" [ "$(stat -c %Y.%N "$ok_csv")" = "$stamp" ]
 check "resume: the summary's metrics are unchanged" \
   cmp <(cut -d, -f1-29 "$WORK/summary.first") <(cut -d, -f1-29 "$S")
 rm "$D/runs/gains.kp_theta=2000__gains.kd_theta=120__sim.duration=1.5.exit"
-check "resume: a run without its exit file is redone" run_sweep "$D" xargs
+check "resume: a run without its exit file is redone" run_sweep "$D" 2
 check "resume: exactly that one" grep -q '6 runs (1 to do, 5 complete)' "$WORK/sweep.out"
 check "resume: summary again complete" [ "$(col "$S" exit_code | tr '\n' ' ')" = "2 2 0 0 1 1 " ]
+
+# An interrupted sweep: one worker, stopped (the sweep and its batch) as soon as the first run is
+# recorded, while the second (3000 s of flight, a second or more of work) still runs. The next start takes the finished run
+# from batch.status and redoes only the others.
+I="$WORK/interrupted"
+igrid=(gains.kp_z=4,5 sim.duration=0.5,3000 output.every=10000)
+setsid "$SWEEP" "$ROOT/scenarios/hover.yaml" -o "$I" -j 1 "${igrid[@]}" >"$WORK/interrupted.out" 2>&1 &
+sweep_pid=$!
+for ((i = 0; i < 3000; ++i)); do
+  [[ -s "$I/batch.status" ]] && break
+  sleep 0.02
+done
+kill -TERM -- -"$sweep_pid" 2>/dev/null
+wait "$sweep_pid"
+first="$I/runs/gains.kp_z=4__sim.duration=0.5__output.every=10000"
+check "interrupted: batch.status records the first run, and only it" \
+  [ "$(cat "$I/batch.status" 2>/dev/null)" = "1 0 $first.csv" ]
+check "interrupted: the first run's CSV is there" test -s "$first.csv"
+expect_no_file "interrupted: its exit file is not yet written" "$first.exit"
+stamp="$(stat -c %Y.%N "$first.csv")"
+check "interrupted: the rerun completes" \
+  bash -c "'$SWEEP' '$ROOT/scenarios/hover.yaml' -o '$I' -j 2 ${igrid[*]} >'$WORK/resumed.out' 2>&1"
+check "interrupted: the finished run is not redone" grep -q '4 runs (3 to do, 1 complete)' "$WORK/resumed.out"
+check "interrupted: its CSV untouched" [ "$(stat -c %Y.%N "$first.csv")" = "$stamp" ]
+check "interrupted: every run complete" [ "$(col "$I/summary.csv" exit_code | tr '\n' ' ')" = "0 0 0 0 " ]
 
 # jobs.txt runs on its own (as on another machine or in a Slurm array task), then --no-run collects.
 E="$WORK/external"
