@@ -37,7 +37,20 @@ target_include_directories(tiltsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/src suppo
 target_link_libraries(tiltsim_tests PRIVATE tiltsim_core yaml-cpp fmt::fmt Catch2::Catch2 tiltsim_options)
 target_compile_definitions(tiltsim_tests PRIVATE
   TILTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(tiltsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The duplicate-key check is linear (a hash set): 10^5 keys take about a second in Release, a
+# linear search over the keys seen would take 15 s of CPU or more (minutes under a sanitizer), so
+# that test has a timeout of its own (the other unit tests keep CTest's default).
+set(TILTSIM_LINEAR_TIME_TEST "a map with 100000 keys is checked for duplicates in linear time")
+if(TILTSIM_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(TILTSIM_LINEAR_TIME_LIMIT 60)  # [s] unoptimised or instrumented: several times slower
+else()
+  set(TILTSIM_LINEAR_TIME_LIMIT 10)  # [s]
+endif()
+catch_discover_tests(tiltsim_tests TEST_SPEC "~${TILTSIM_LINEAR_TIME_TEST}"
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+catch_discover_tests(tiltsim_tests TEST_SPEC "${TILTSIM_LINEAR_TIME_TEST}"
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES TIMEOUT ${TILTSIM_LINEAR_TIME_LIMIT})
 
 # The no-allocation check replaces the global operator new, so it has an executable of its own:
 # nothing else in a test binary is counted or slowed by it.
