@@ -21,7 +21,9 @@
 #   terabytes of address space).
 # It runs without CAP_DAC_OVERRIDE/CAP_DAC_READ_SEARCH when started as root (setpriv), so that
 # file permissions (chmod 000, a read-only directory) mean for it what they mean for a user.
+# Each assertion prints "ok" or "FAIL"; the last line is "N passed, M failed" (tests/support/lib.sh).
 set -uo pipefail
+source "$(dirname "$0")/../support/lib.sh"
 
 tiltsim=$(realpath "$1") source_dir=$(realpath "$2") case_file=$3 sanitized=${4:-}
 # [s] per case: most take milliseconds; the largest (1.8 MB of YAML) about 2 s in Release and
@@ -31,21 +33,18 @@ memory_limit_kb=1048576  # [KiB] 1 GiB of address space (or of resident memory u
 [[ -n $sanitized ]] && time_limit=90  # ASan, UBSan and -O0: several times slower
 name=$(basename "$case_file" .yaml)
 
-fail() { echo "FAIL $name: $*" >&2; [[ -f ${log_dir:-/nonexistent}/stderr ]] && sed 's/^/  stderr: /' "$log_dir/stderr" | head -c 4000 >&2; exit 1; }
-
 directive() { grep -a "^# $1: " "$case_file" | sed "s/^# $1: //"; }
 
 mapfile -t expects < <(directive expect)
-[[ ${#expects[@]} -gt 0 ]] || fail "no '# expect:' line in $case_file"
+[[ ${#expects[@]} -gt 0 ]] || fatal "no '# expect:' line in $case_file"
 command=$(directive command | head -1); command=${command:-run}
 args=$(directive args | head -1)
 target=$(directive target | head -1); target=${target:-$name.yaml}
 position=$(directive position | head -1)
 
-scratch=$(mktemp -d "${TMPDIR:-/tmp}/tiltsim_bad_${name}.XXXXXX") || exit 1
-log_dir=$(mktemp -d "${TMPDIR:-/tmp}/tiltsim_bad_log.XXXXXX") || exit 1
-cleanup() { chmod -R u+rwX "$scratch" 2>/dev/null; rm -rf "$scratch" "$log_dir"; }
-trap cleanup EXIT
+# The scratch directory is $WORK/case; stdout and stderr go to $WORK/out and $WORK/err.
+scratch=$WORK/case
+mkdir "$scratch" || fatal "mkdir $scratch"
 
 cp "$case_file" "$scratch/$name.yaml"
 ln -s "$source_dir/configs" "$scratch/configs"
@@ -68,7 +67,7 @@ while IFS= read -r line; do
       done
       printf '%s' "$out" >>"$scratch/$name.yaml" ;;
     "") ;;
-    *) fail "unknown setup '$kind'" ;;
+    *) fatal "unknown setup '$kind'" ;;
   esac
 done < <(directive setup)
 listing() { (cd "$scratch" && find . -printf '%p %y %m %s\n' | sort); }
@@ -77,7 +76,7 @@ before=$(listing)
 unprivileged=()
 if [[ $(id -u) -eq 0 ]]; then
   unprivileged=(setpriv --bounding-set=-dac_override,-dac_read_search --)
-  "${unprivileged[@]}" true || fail "setpriv cannot drop CAP_DAC_OVERRIDE (needed as root)"
+  "${unprivileged[@]}" true || fatal "setpriv cannot drop CAP_DAC_OVERRIDE (needed as root)"
 fi
 
 start=${EPOCHREALTIME/./}
@@ -90,21 +89,26 @@ start=${EPOCHREALTIME/./}
   fi
   # shellcheck disable=SC2086  # args are word-split on purpose
   exec timeout -k 5 "$time_limit" "${unprivileged[@]}" "$tiltsim" "$command" "$target" $args
-) >"$log_dir/stdout" 2>"$log_dir/stderr"
+) >"$WORK/out" 2>"$WORK/err"
 rc=$?
 elapsed_ms=$(((${EPOCHREALTIME/./} - start) / 1000))
+echo "$name: exit $rc in ${elapsed_ms} ms: $(head -c 300 "$WORK/err")"
 
-[[ $rc -eq 124 || $rc -eq 137 ]] && fail "did not finish within ${time_limit} s"
-[[ $rc -eq 2 ]] || fail "exit status $rc, expected 2"
+check_not "$name: finished within ${time_limit} s" test $rc -eq 124 -o $rc -eq 137
+check "$name: exit status 2 (got $rc)" test $rc -eq 2
 for e in "${expects[@]}"; do
-  grep -aqF -- "$e" "$log_dir/stderr" || fail "stderr lacks: $e"
+  expect_stderr "$name: stderr has '$e'" "$e"
 done
 if [[ $position != none ]]; then
-  grep -aqE '[^ :]+:[0-9]+:[0-9]+: ' "$log_dir/stderr" || fail "stderr has no FILE:LINE:COL"
+  check "$name: stderr has FILE:LINE:COL" grep -aqE '[^ :]+:[0-9]+:[0-9]+: ' "$WORK/err"
 fi
-grep -aqE 'internal error|runtime error|AddressSanitizer|LeakSanitizer' "$log_dir/stderr" &&
-  fail "crash or sanitizer report"
-[[ -s $log_dir/stdout ]] && fail "wrote to stdout"
+check_not "$name: no crash or sanitizer report" \
+  grep -aqE 'internal error|runtime error|AddressSanitizer|LeakSanitizer' "$WORK/err"
+check_not "$name: nothing on stdout" test -s "$WORK/out"
 after=$(listing)
-[[ $before == "$after" ]] || fail "the scratch directory changed: $(diff <(echo "$before") <(echo "$after") | grep '^[<>]')"
-echo "ok $name (${elapsed_ms} ms): $(head -c 300 "$log_dir/stderr")"
+if [[ $before == "$after" ]]; then
+  ok "$name: the scratch directory unchanged"
+else
+  bad "$name: the scratch directory unchanged" "$(diff <(echo "$before") <(echo "$after") | grep '^[<>]')"
+fi
+finish
