@@ -164,7 +164,7 @@ complete() {
 : >"$outdir/jobs.txt.tmp"
 : >"$outdir/pending.txt.tmp"
 : >"$outdir/batch.txt.tmp"
-pending=0
+pending=0 stale=()
 for ((r = 0; r < total; r++)); do
   base="$outdir/runs/${run_names[$r]}"
   q "$tiltsim"; line="$Q run"
@@ -187,9 +187,11 @@ for ((r = 0; r < total; r++)); do
     b "$base.yaml"; batch_line+=" --dump-config $B"
     printf '%s\n' "$batch_line" >>"$outdir/batch.txt.tmp"
     pending=$((pending + 1))
-    [[ $no_run -eq 1 ]] || rm -f "$base.csv" "$base.summary.csv" "$base.yaml" "$base.exit"
+    [[ $no_run -eq 1 ]] || stale+=("$base.csv" "$base.summary.csv" "$base.yaml" "$base.exit")
   fi
 done
+# What an incomplete run left is removed (by one rm for all: a process start costs milliseconds).
+[[ ${#stale[@]} -eq 0 ]] || printf '%s\0' "${stale[@]}" | xargs -0 rm -f --
 mv "$outdir/jobs.txt.tmp" "$outdir/jobs.txt"
 mv "$outdir/pending.txt.tmp" "$outdir/pending.txt"
 mv "$outdir/batch.txt.tmp" "$outdir/batch.txt"
