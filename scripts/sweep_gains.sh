@@ -199,8 +199,11 @@ mv "$outdir/batch.txt.tmp" "$outdir/batch.txt"
 echo "sweep_gains: $total runs ($pending to do, $((total - pending)) complete) under $outdir; binary $tiltsim"
 if [[ $pending -gt 0 && $no_run -eq 0 ]]; then
   echo "sweep_gains: running $pending with tiltsim batch on $jobs workers"
-  # Exit 1 or 2 when a run failed; each run's code is in batch.status.
-  "$tiltsim" batch "$outdir/batch.txt" -j "$jobs" -q --status "$outdir/batch.status" --logs || true
+  # Exit 1 or 2 when a run failed: each run's code is in batch.status, its stderr in its log; the
+  # batch's line naming each failed run is left out here (summary.csv has them all).
+  batch_err="$("$tiltsim" batch "$outdir/batch.txt" -j "$jobs" -q --status "$outdir/batch.status" \
+                 --logs 2>&1 >/dev/null)" || true
+  [[ -z "$batch_err" ]] || grep -v '^tiltsim: batch: .*: exit [0-9]* (stderr in ' <<<"$batch_err" >&2 || true
   collect_status
 fi
 
