@@ -225,7 +225,8 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
   cmd->add_option("--status", options.status_path,
                   "Record each job as it ends: one line 'LINE EXIT OUTPUT' (its line in JOBS, its "
                   "exit code, the CSV it wrote) appended to FILE, which is emptied first; a job "
-                  "not listed did not finish");
+                  "not listed did not finish")
+      ->type_name("FILE");
   cmd->add_flag("--logs", options.logs,
                 "Each job's stderr to its own file: its CSV's path with .csv replaced by .log");
   return cmd;
