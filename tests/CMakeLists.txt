@@ -12,6 +12,7 @@ add_executable(tiltsim_tests
   unit/config/test_overrides.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
+  unit/core/test_enum_names.cpp
   unit/core/test_frames.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp

@@ -123,7 +123,8 @@ HoverMode read_controller(const YamlValue& value) {
     const YamlValue v = m.optional("hover");
     const auto parsed = hover_mode_from_name(v.as_string());
     if (!parsed) {
-      v.fail(fmt::format("unknown hover mode '{}' (expected: theorem, trim)", v.as_string()));
+      v.fail(fmt::format("unknown hover mode '{}' (expected: {})", v.as_string(),
+                         enum_name_list(kHoverModeNames)));
     }
     mode = *parsed;
   }
@@ -163,7 +164,10 @@ SimSettings read_sim(const YamlValue& value) {
   if (m.has("integrator")) {
     const YamlValue v = m.optional("integrator");
     const auto parsed = integrator_from_name(v.as_string());
-    if (!parsed) v.fail(fmt::format("unknown integrator '{}' (expected: euler, rk4)", v.as_string()));
+    if (!parsed) {
+      v.fail(fmt::format("unknown integrator '{}' (expected: {})", v.as_string(),
+                         enum_name_list(kIntegratorNames)));
+    }
     s.integrator = *parsed;
   }
   read_sim_model_keys(m, s);

@@ -69,7 +69,8 @@ void read_sim_model_keys(MapReader& m, SimSettings& s) {
     const YamlValue v = m.optional("model");
     const auto parsed = dynamics_model_from_name(v.as_string());
     if (!parsed)
-      v.fail(fmt::format("unknown model '{}' (expected: rigid_body, paper)", v.as_string()));
+      v.fail(fmt::format("unknown model '{}' (expected: {})", v.as_string(),
+                         enum_name_list(kDynamicsModelNames)));
     s.model = *parsed;
   }
   if (m.has("ground")) s.ground = m.optional("ground").as_bool();

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/unreachable.hpp"
 #include "config/scenario_document.hpp"
 
 namespace tiltsim {
@@ -65,9 +66,11 @@ std::string kind_of(const YAML::Node& node) {
       return "a sequence";
     case YAML::NodeType::Scalar:
       return fmt::format("the value '{}'", node.Scalar());
-    default:
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
       return "empty";
   }
+  unreachable();
 }
 
 bool has_key(const YAML::Node& map, const std::string& key) {

@@ -10,6 +10,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/unreachable.hpp"
 #include "config/input_guard.hpp"
 
 namespace tiltsim {
@@ -36,8 +37,9 @@ std::string kind_of(const YAML::Node& node) {
     case YAML::NodeType::Sequence: return "a sequence";
     case YAML::NodeType::Scalar: return fmt::format("'{}'", excerpt(node.Scalar()));
     case YAML::NodeType::Null: return "nothing";
-    default: return "an undefined value";
+    case YAML::NodeType::Undefined: return "an undefined value";
   }
+  unreachable();
 }
 
 // A plain scalar ("?") or one explicitly tagged with one of `core_tags` (e.g. "!!float"); a quoted

@@ -6,16 +6,6 @@
 
 namespace tiltsim {
 
-std::optional<HoverMode> hover_mode_from_name(std::string_view name) {
-  if (name == "theorem") return HoverMode::kTheorem;
-  if (name == "trim") return HoverMode::kTrim;
-  return std::nullopt;
-}
-
-std::string_view hover_mode_name(HoverMode mode) {
-  return mode == HoverMode::kTrim ? "trim" : "theorem";
-}
-
 ActuatorValues theorem_hover(const Vehicle& vehicle, const EulerAngles& attitude) {
   ActuatorValues hover;
   // Theorem 1: phi = theta_1 / 2; Theorem 2: theta = theta_2 / 2; pairs parallel (Eq. (21) as

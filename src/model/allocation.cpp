@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "tiltsim/core/unreachable.hpp"
+
 namespace tiltsim {
 
 Eigen::Vector3d rotor_position_B(double arm_length, int index) {
@@ -27,8 +29,9 @@ Eigen::Vector3d thrust_axis_B(int index, double tilt) {
     case 0: return {0.0, s, c};   // about -x
     case 1: return {-s, 0.0, c};  // about -y
     case 2: return {0.0, -s, c};  // about +x
-    default: return {s, 0.0, c};  // about +y
+    case 3: return {s, 0.0, c};   // about +y
   }
+  unreachable();  // index is 0..3 (asserted above)
 }
 
 Wrench rotor_wrench_B(const Vehicle& vehicle, const Eigen::Vector4d& rotor_speeds,

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "tiltsim/core/unreachable.hpp"
 #include "tiltsim/model/allocation.hpp"
 
 namespace tiltsim {
@@ -22,9 +23,10 @@ Eigen::Vector3d thrust_axis_tilt_derivative_B(int index, double tilt) {
       return {-c, 0.0, -s};
     case 2:
       return {0.0, -c, -s};
-    default:
+    case 3:
       return {c, 0.0, -s};
   }
+  unreachable();  // index is 0..3 (asserted above)
 }
 
 Eigen::Vector3d rotor_angular_momentum_B(double rotor_inertia, const ActuatorValues& actual) {

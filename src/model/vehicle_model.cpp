@@ -4,18 +4,9 @@
 #include "tiltsim/model/rigid_body.hpp"
 #include "tiltsim/model/paper_dynamics.hpp"
 #include "tiltsim/model/rotor_gyro.hpp"
+#include "tiltsim/core/unreachable.hpp"
 
 namespace tiltsim {
-
-std::optional<DynamicsModel> dynamics_model_from_name(std::string_view name) {
-  if (name == "rigid_body") return DynamicsModel::kRigidBody;
-  if (name == "paper") return DynamicsModel::kPaper;
-  return std::nullopt;
-}
-
-std::string_view dynamics_model_name(DynamicsModel model) {
-  return model == DynamicsModel::kPaper ? "paper" : "rigid_body";
-}
 
 StateDot rigid_body_vehicle_derivative(const Vehicle& vehicle, const State& state,
                                        const ActuatorDrive& drive) {
@@ -56,9 +47,9 @@ VehicleDerivativeFn vehicle_derivative_for(DynamicsModel model) {
     case DynamicsModel::kPaper:
       return &paper_vehicle_derivative;
     case DynamicsModel::kRigidBody:
-    default:
       return &rigid_body_vehicle_derivative;
   }
+  unreachable();
 }
 
 }  // namespace tiltsim

@@ -2,16 +2,6 @@
 
 namespace tiltsim {
 
-std::optional<Integrator> integrator_from_name(std::string_view name) {
-  if (name == "euler") return Integrator::kEuler;
-  if (name == "rk4") return Integrator::kRk4;
-  return std::nullopt;
-}
-
-std::string_view integrator_name(Integrator integrator) {
-  return integrator == Integrator::kRk4 ? "rk4" : "euler";
-}
-
 State integrate(const State& x, const StateDot& dx, double h) {
   State y;
   y.p_WB = x.p_WB + h * dx.p_dot;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "tiltsim/core/unreachable.hpp"
+
 namespace tiltsim {
 namespace {
 
@@ -20,9 +22,9 @@ double failure_code(const TrimResult& r) {
     case TrimFailure::kSpeedLimit:
       return 3.0;
     case TrimFailure::kNoEquilibrium:
-    default:
       return 1.0;
   }
+  unreachable();
 }
 
 }  // namespace

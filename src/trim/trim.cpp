@@ -198,18 +198,6 @@ std::string no_equilibrium_text(const EulerAngles& target, const EulerAngles& fo
 
 }  // namespace
 
-std::string_view trim_failure_name(TrimFailure failure) {
-  switch (failure) {
-    case TrimFailure::kTiltLimit:
-      return "tilt_limit";
-    case TrimFailure::kSpeedLimit:
-      return "speed_limit";
-    case TrimFailure::kNoEquilibrium:
-    default:
-      return "no_equilibrium";
-  }
-}
-
 Trim evaluate_trim(const Vehicle& vehicle, const EulerAngles& attitude,
                    const ActuatorValues& actuators) {
   // docs/trim.md Eq. (T1), with the dynamics' own wrench (docs/model.md Eq. (M7)).

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "tiltsim/control/gains.hpp"
+#include "tiltsim/core/enum_names.hpp"
 #include "tiltsim/config/overrides.hpp"
 #include "tiltsim/sim/scenario.hpp"
 #include "tiltsim/model/vehicle.hpp"
@@ -36,6 +37,17 @@ Vehicle load_vehicle_text(std::string_view text, const std::string& virtual_path
 Gains load_gains_text(std::string_view text, const std::string& virtual_path);
 
 enum class ConfigKind { kScenario, kVehicle, kGains };
+
+inline constexpr EnumNames<ConfigKind, 3> kConfigKindNames = {{
+    {ConfigKind::kScenario, "scenario"},
+    {ConfigKind::kVehicle, "vehicle"},
+    {ConfigKind::kGains, "gains"},
+}};
+static_assert(lists_each_enumerator_in_order(kConfigKindNames));
+
+constexpr std::string_view config_kind_name(ConfigKind kind) {
+  return enum_name(kConfigKindNames, kind);
+}
 
 // Tells a scenario (has `sim`), a vehicle (has `mass`) and a gains file (has `kp_phi`) apart.
 ConfigKind detect_config_kind(const std::string& path);

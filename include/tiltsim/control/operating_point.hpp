@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "tiltsim/core/enum_names.hpp"
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
@@ -17,8 +18,18 @@ enum class HoverMode {
   kTrim,     // the exact trim at the reference attitude, rotor reaction torques included
 };
 
-std::optional<HoverMode> hover_mode_from_name(std::string_view name);  // "theorem" | "trim"
-std::string_view hover_mode_name(HoverMode mode);
+inline constexpr EnumNames<HoverMode, 2> kHoverModeNames = {{
+    {HoverMode::kTheorem, "theorem"},
+    {HoverMode::kTrim, "trim"},
+}};
+static_assert(lists_each_enumerator_in_order(kHoverModeNames));
+
+constexpr std::optional<HoverMode> hover_mode_from_name(std::string_view name) {
+  return enum_from_name(kHoverModeNames, name);
+}
+constexpr std::string_view hover_mode_name(HoverMode mode) {
+  return enum_name(kHoverModeNames, mode);
+}
 
 // Theorem 1-2 hover at `attitude` (roll and pitch used; yaw is free):
 // tilts theta_1 = 2 phi_h, theta_2 = 2 theta_h (theta_3 = -theta_1, theta_4 = -theta_2) and equal

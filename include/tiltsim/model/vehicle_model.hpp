@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "tiltsim/core/enum_names.hpp"
 #include "tiltsim/model/actuators.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
@@ -17,8 +18,18 @@ enum class DynamicsModel {
   kPaper,      // the paper's Eq. (8)-(9) form, paper_dynamics.hpp
 };
 
-std::optional<DynamicsModel> dynamics_model_from_name(std::string_view name);  // rigid_body | paper
-std::string_view dynamics_model_name(DynamicsModel model);
+inline constexpr EnumNames<DynamicsModel, 2> kDynamicsModelNames = {{
+    {DynamicsModel::kRigidBody, "rigid_body"},
+    {DynamicsModel::kPaper, "paper"},
+}};
+static_assert(lists_each_enumerator_in_order(kDynamicsModelNames));
+
+constexpr std::optional<DynamicsModel> dynamics_model_from_name(std::string_view name) {
+  return enum_from_name(kDynamicsModelNames, name);
+}
+constexpr std::string_view dynamics_model_name(DynamicsModel model) {
+  return enum_name(kDynamicsModelNames, model);
+}
 
 // The whole derivative at `state` over a step whose actuators follow `drive`: actual rotor speeds
 // and tilts from the state, their rates (actuators.hpp), the rotor wrench (Eq. (M7)) and, with

@@ -2,10 +2,12 @@
 // state and renormalises the quaternion; both methods use it for every stage.
 #pragma once
 
-#include <string_view>
 #include <optional>
+#include <string_view>
 
+#include "tiltsim/core/enum_names.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/core/unreachable.hpp"
 
 namespace tiltsim {
 
@@ -14,8 +16,18 @@ enum class Integrator {
   kRk4,    // classical fourth-order Runge-Kutta
 };
 
-std::optional<Integrator> integrator_from_name(std::string_view name);  // "euler" | "rk4"
-std::string_view integrator_name(Integrator integrator);
+inline constexpr EnumNames<Integrator, 2> kIntegratorNames = {{
+    {Integrator::kEuler, "euler"},
+    {Integrator::kRk4, "rk4"},
+}};
+static_assert(lists_each_enumerator_in_order(kIntegratorNames));
+
+constexpr std::optional<Integrator> integrator_from_name(std::string_view name) {
+  return enum_from_name(kIntegratorNames, name);
+}
+constexpr std::string_view integrator_name(Integrator integrator) {
+  return enum_name(kIntegratorNames, integrator);
+}
 
 // x + h * dx, with the quaternion renormalised to unit length.
 State integrate(const State& x, const StateDot& dx, double h);
@@ -37,9 +49,9 @@ State step(Integrator integrator, const State& x, double dt, const DerivativeFn&
       return integrate(x, rk4_combine(k1, k2, k3, k4), dt);
     }
     case Integrator::kEuler:
-    default:
       return integrate(x, f(x), dt);
   }
+  unreachable();
 }
 
 }  // namespace tiltsim

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include "tiltsim/core/enum_names.hpp"
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
@@ -61,8 +62,16 @@ enum class TrimFailure {
   kSpeedLimit,     // the equilibrium needs a rotor speed outside the limits (or w^2 < 0)
 };
 
-std::string_view trim_failure_name(
-    TrimFailure failure);  // "no_equilibrium" | "tilt_limit" | "speed_limit"
+inline constexpr EnumNames<TrimFailure, 3> kTrimFailureNames = {{
+    {TrimFailure::kNoEquilibrium, "no_equilibrium"},
+    {TrimFailure::kTiltLimit, "tilt_limit"},
+    {TrimFailure::kSpeedLimit, "speed_limit"},
+}};
+static_assert(lists_each_enumerator_in_order(kTrimFailureNames));
+
+constexpr std::string_view trim_failure_name(TrimFailure failure) {
+  return enum_name(kTrimFailureNames, failure);
+}
 
 struct TrimInfeasible {
   TrimFailure failure = TrimFailure::kNoEquilibrium;
