@@ -77,6 +77,7 @@ add_library(tiltsim_core STATIC
   src/io/run_summary.cpp
   src/io/timeseries.cpp
   # config/
+  src/config/checks.cpp
   src/config/input_guard.cpp
   src/config/loader.cpp
   src/config/model_keys.cpp

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "config/checks.hpp"
 #include "config/model_keys.hpp"
 #include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/core/error.hpp"
@@ -19,35 +20,7 @@
 namespace tiltsim {
 namespace {
 
-// ---- value checks -------------------------------------------------------------------------
-
-double positive(const YamlValue& v) {
-  const double x = v.as_double();
-  if (!(x > 0.0)) v.fail(fmt::format("must be > 0 (got {})", x));
-  return x;
-}
-
-double non_negative(const YamlValue& v) {
-  const double x = v.as_double();
-  if (!(x >= 0.0)) v.fail(fmt::format("must be >= 0 (got {})", x));
-  return x;
-}
-
-Eigen::Vector3d positive3(const YamlValue& v) {
-  const Eigen::Vector3d x = v.as_vector3();
-  for (int i = 0; i < 3; ++i) {
-    if (!(x[i] > 0.0)) v.fail(fmt::format("element {} must be > 0 (got {})", i, x[i]));
-  }
-  return x;
-}
-
-Eigen::Vector3d non_negative3(const YamlValue& v) {
-  const Eigen::Vector3d x = v.as_vector3();
-  for (int i = 0; i < 3; ++i) {
-    if (!(x[i] >= 0.0)) v.fail(fmt::format("element {} must be >= 0 (got {})", i, x[i]));
-  }
-  return x;
-}
+// ---- value checks (the shared ones are in checks.hpp) --------------------------------------
 
 // Checks that `t` (read from `v`) is >= 0 and after `previous`.
 double schedule_time(const YamlValue& v, const double* previous) {
@@ -257,21 +230,8 @@ OpenLoop read_open_loop(const YamlValue& value) {
     const YamlValue t = e.required("t");
     key.t = schedule_time(t, open_loop.schedule.empty() ? nullptr : &open_loop.schedule.back().t);
     if (open_loop.schedule.empty() && key.t != 0.0) t.fail(fmt::format("the first entry must be at t = 0 (got {})", key.t));
-    const YamlValue speeds = e.required("rotor_speeds");
-    key.command.rotor_speeds = speeds.as_vector4();
-    for (int i = 0; i < 4; ++i) {
-      if (key.command.rotor_speeds[i] < 0.0) {
-        speeds.fail(fmt::format("element {} must be >= 0 (got {})", i, key.command.rotor_speeds[i]));
-      }
-    }
-    const YamlValue tilts = e.required("tilt_deg");
-    const Eigen::Vector4d deg = tilts.as_vector4();
-    for (int i = 0; i < 4; ++i) {
-      if (!(std::abs(deg[i]) < 90.0)) {
-        tilts.fail(fmt::format("element {} must lie in (-90, 90) degrees (got {})", i, deg[i]));
-      }
-      key.command.tilts[i] = deg_to_rad(deg[i]);
-    }
+    key.command.rotor_speeds = rotor_speeds(e.required("rotor_speeds"));
+    key.command.tilts = tilts_from_degrees(e.required("tilt_deg"));
     e.finish();
     open_loop.schedule.push_back(key);
   }

@@ -2,8 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-
+#include "config/checks.hpp"
 #include "tiltsim/core/frames.hpp"
 
 namespace tiltsim {
@@ -23,12 +22,6 @@ Range read_range(const YamlValue& v) {
   const Range r{items[0].as_double(), items[1].as_double()};
   if (!(r.min < r.max)) v.fail(fmt::format("min must be < max (got [{}, {}])", r.min, r.max));
   return r;
-}
-
-double non_negative(const YamlValue& v) {
-  const double x = v.as_double();
-  if (!(x >= 0.0)) v.fail(fmt::format("must be >= 0 (got {})", x));
-  return x;
 }
 
 }  // namespace
@@ -77,24 +70,8 @@ void read_sim_model_keys(MapReader& m, SimSettings& s) {
 }
 
 void read_initial_actuator_keys(MapReader& m, ActuatorValues& a) {
-  if (m.has("rotor_speeds")) {
-    const YamlValue v = m.optional("rotor_speeds");
-    a.rotor_speeds = v.as_vector4();
-    for (int i = 0; i < 4; ++i) {
-      if (a.rotor_speeds[i] < 0.0)
-        v.fail(fmt::format("element {} must be >= 0 (got {})", i, a.rotor_speeds[i]));
-    }
-  }
-  if (m.has("tilt_deg")) {
-    const YamlValue v = m.optional("tilt_deg");
-    const Eigen::Vector4d deg = v.as_vector4();
-    for (int i = 0; i < 4; ++i) {
-      if (!(std::abs(deg[i]) < 90.0)) {
-        v.fail(fmt::format("element {} must lie in (-90, 90) degrees (got {})", i, deg[i]));
-      }
-      a.tilts[i] = deg_to_rad(deg[i]);
-    }
-  }
+  if (m.has("rotor_speeds")) a.rotor_speeds = rotor_speeds(m.optional("rotor_speeds"));
+  if (m.has("tilt_deg")) a.tilts = tilts_from_degrees(m.optional("tilt_deg"));
 }
 
 void check_initial_above_ground(const YamlValue& initial, const Scenario& scenario) {
