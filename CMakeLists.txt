@@ -72,6 +72,7 @@ add_library(tiltsim_core STATIC
   src/io/csv_diff.cpp
   src/io/csv_reader.cpp
   src/io/csv_writer.cpp
+  src/io/document_writer.cpp
   src/io/output_estimate.cpp
   src/io/output_file.cpp
   src/io/run_summary.cpp
@@ -101,7 +102,6 @@ add_executable(tiltsim
   src/cli/diff_command.cpp
   src/cli/envelope_command.cpp
   src/cli/progress.cpp
-  src/cli/report.cpp
   src/cli/run_arguments.cpp
   src/cli/signal_cleanup.cpp
   src/cli/trim_command.cpp

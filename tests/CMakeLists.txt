@@ -16,6 +16,7 @@ add_executable(tiltsim_tests
   unit/core/test_frames.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp
+  unit/io/test_document_writer.cpp
   unit/io/test_output_estimate.cpp
   unit/io/test_output_file.cpp
   unit/io/test_run_summary.cpp

@@ -4,12 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
-#include "report.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/io/document_writer.hpp"
 #include "tiltsim/trim/trim.hpp"
 
 namespace tiltsim::cli {
@@ -34,31 +35,32 @@ std::vector<double> degrees(const EulerAngles& e) {
 }
 
 // The actuators and residual of a trim (or of the theorems' operating point).
-ReportMap actuator_fields(const Trim& t) {
+Document actuator_fields(const Trim& t) {
   return {
-      {"rotor_speeds", ReportValue::of(values(t.actuators.rotor_speeds)), "rad/s, w1..w4"},
-      {"tilt_deg", ReportValue::of(degrees(t.actuators.tilts)), "theta1..theta4"},
-      {"residual_force", ReportValue::of(values(t.residual_force_W)), "N, R_WB f_B - m g e_z (W)"},
-      {"residual_torque", ReportValue::of(values(t.residual_torque_B)), "N m, tau_B (B)"},
-      {"relative_residual", ReportValue::of(t.relative_residual),
+      {"rotor_speeds", DocumentValue::of(values(t.actuators.rotor_speeds)), "rad/s, w1..w4"},
+      {"tilt_deg", DocumentValue::of(degrees(t.actuators.tilts)), "theta1..theta4"},
+      {"residual_force", DocumentValue::of(values(t.residual_force_W)),
+       "N, R_WB f_B - m g e_z (W)"},
+      {"residual_torque", DocumentValue::of(values(t.residual_torque_B)), "N m, tau_B (B)"},
+      {"relative_residual", DocumentValue::of(t.relative_residual),
        "max(|force| / (m g), |torque| / (m g l))"},
   };
 }
 
-ReportValue theorem_report(const Vehicle& vehicle, const Trim& trim) {
+DocumentValue theorem_report(const Vehicle& vehicle, const Trim& trim) {
   const EulerAngles& a = trim.attitude;
   // Theorem 1 covers pure roll, Theorem 2 pure pitch (and both level hover).
-  if (a.roll != 0.0 && a.pitch != 0.0) return ReportValue::null();
+  if (a.roll != 0.0 && a.pitch != 0.0) return DocumentValue::null();
   const Trim theorem = evaluate_trim(vehicle, a, theorem_hover(vehicle, a));
   const Eigen::Vector4d speed_difference =
       trim.actuators.rotor_speeds - theorem.actuators.rotor_speeds;
   const Eigen::Vector4d tilt_difference = trim.actuators.tilts - theorem.actuators.tilts;
-  ReportMap difference;
-  difference.push_back({"rotor_speeds", ReportValue::of(values(speed_difference)), "rad/s"});
-  difference.push_back({"tilt_deg", ReportValue::of(degrees(tilt_difference)), "deg"});
-  ReportMap fields = actuator_fields(theorem);
-  fields.push_back({"difference", ReportValue::of(std::move(difference)), "trim - theorem"});
-  return ReportValue::of(std::move(fields));
+  Document difference;
+  difference.push_back({"rotor_speeds", DocumentValue::of(values(speed_difference)), "rad/s"});
+  difference.push_back({"tilt_deg", DocumentValue::of(degrees(tilt_difference)), "deg"});
+  Document fields = actuator_fields(theorem);
+  fields.push_back({"difference", DocumentValue::of(std::move(difference)), "trim - theorem"});
+  return DocumentValue::of(std::move(fields));
 }
 
 std::string note(const Vehicle& vehicle, const Trim& trim) {
@@ -80,6 +82,12 @@ std::string note(const Vehicle& vehicle, const Trim& trim) {
   return out;
 }
 
+std::vector<std::string> format_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kDocumentFormatNames) names.emplace_back(entry.name);
+  return names;
+}
+
 }  // namespace
 
 CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options) {
@@ -92,20 +100,20 @@ CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options) {
   cmd->add_option("--pitch-deg", options.pitch_deg, "Pitch [deg], in (-90, 90)")->required();
   cmd->add_option("--yaw-deg", options.yaw_deg, "Yaw [deg] (does not change the trim)");
   cmd->add_option("--format", options.format, "Output: yaml | json | text")
-      ->check(CLI::IsMember({"yaml", "json", "text"}));
+      ->check(CLI::IsMember(format_names()));
   return cmd;
 }
 
 int trim_command(const TrimOptions& options) {
   Vehicle vehicle;
   EulerAngles attitude;
-  ReportFormat format = ReportFormat::kYaml;
+  DocumentFormat format = DocumentFormat::kYaml;
   try {
     vehicle = load_vehicle(options.vehicle_path);
     attitude.roll = attitude_angle("--roll-deg", options.roll_deg, true);
     attitude.pitch = attitude_angle("--pitch-deg", options.pitch_deg, true);
     attitude.yaw = attitude_angle("--yaw-deg", options.yaw_deg, false);
-    const auto parsed = report_format_from_name(options.format);
+    const auto parsed = document_format_from_name(options.format);
     if (!parsed) throw InputError(fmt::format("--format: unknown format '{}'", options.format));
     format = *parsed;
   } catch (const InputError& e) {
@@ -114,42 +122,42 @@ int trim_command(const TrimOptions& options) {
   }
 
   const TrimResult result = solve_trim(vehicle, attitude, trim_limits(vehicle));
-  ReportMap doc = {
-      {"vehicle", ReportValue::of(options.vehicle_path), ""},
-      {"attitude_deg", ReportValue::of(degrees(attitude)), "roll, pitch, yaw"},
-      {"feasible", ReportValue::boolean(result.trim.has_value()), ""},
+  Document doc = {
+      {"vehicle", DocumentValue::of(options.vehicle_path), ""},
+      {"attitude_deg", DocumentValue::of(degrees(attitude)), "roll, pitch, yaw"},
+      {"feasible", DocumentValue::boolean(result.trim.has_value()), ""},
   };
   if (result.trim) {
     const Trim& trim = *result.trim;
-    doc.push_back({"unique", ReportValue::boolean(trim.unique), ""});
-    for (ReportField& f : actuator_fields(trim)) doc.push_back(std::move(f));
+    doc.push_back({"unique", DocumentValue::boolean(trim.unique), ""});
+    for (DocumentField& f : actuator_fields(trim)) doc.push_back(std::move(f));
     doc.push_back({"theorem", theorem_report(vehicle, trim), "Theorems 1-2: Eq. (14), (21)"});
     const std::string n = note(vehicle, trim);
-    if (!n.empty()) doc.push_back({"note", ReportValue::of(n), ""});
-    std::fputs(render_report(doc, format).c_str(), stdout);
+    if (!n.empty()) doc.push_back({"note", DocumentValue::of(n), ""});
+    std::fputs(render_document(doc, format).c_str(), stdout);
     return 0;
   }
 
   const TrimInfeasible& why = *result.infeasible;
-  doc.push_back({"failure", ReportValue::of(std::string(trim_failure_name(why.failure))), ""});
-  doc.push_back({"reason", ReportValue::of(why.reason), ""});
+  doc.push_back({"failure", DocumentValue::of(std::string(trim_failure_name(why.failure))), ""});
+  doc.push_back({"reason", DocumentValue::of(why.reason), ""});
   std::string nearest_text;
   if (why.nearest) {
-    ReportMap nearest = {
-        {"attitude_deg", ReportValue::of(degrees(why.nearest->attitude)), "roll, pitch, yaw"},
-        {"binds_beyond", ReportValue::of(why.nearest_reason), ""},
+    Document nearest = {
+        {"attitude_deg", DocumentValue::of(degrees(why.nearest->attitude)), "roll, pitch, yaw"},
+        {"binds_beyond", DocumentValue::of(why.nearest_reason), ""},
     };
-    for (ReportField& f : actuator_fields(*why.nearest)) nearest.push_back(std::move(f));
-    doc.push_back({"nearest", ReportValue::of(nearest),
+    for (DocumentField& f : actuator_fields(*why.nearest)) nearest.push_back(std::move(f));
+    doc.push_back({"nearest", DocumentValue::of(nearest),
                    "nearest attitude that can be held, on the ray from level hover"});
     nearest_text = fmt::format(
         "; the nearest attitude that can be held is roll {} deg, pitch {} deg",
         rad_to_deg(why.nearest->attitude.roll), rad_to_deg(why.nearest->attitude.pitch));
   } else {
-    doc.push_back({"nearest", ReportValue::null(), why.nearest_reason});
+    doc.push_back({"nearest", DocumentValue::null(), why.nearest_reason});
     nearest_text = "; " + why.nearest_reason;
   }
-  std::fputs(render_report(doc, format).c_str(), stdout);
+  std::fputs(render_document(doc, format).c_str(), stdout);
   std::fprintf(stderr, "tiltsim: error: no trim at roll %s deg, pitch %s deg: %s%s\n",
                fmt::format("{}", options.roll_deg).c_str(),
                fmt::format("{}", options.pitch_deg).c_str(), why.reason.c_str(),

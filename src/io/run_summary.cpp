@@ -1,101 +1,58 @@
 #include "tiltsim/io/run_summary.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <filesystem>
+
+#include "tiltsim/core/unreachable.hpp"
 
 namespace tiltsim {
 namespace {
 
-SummaryField number(const char* name, double value) {
-  if (!std::isfinite(value)) return {name, SummaryField::Kind::kNull, ""};
-  return {name, SummaryField::Kind::kNumber, fmt::format("{}", value + 0.0)};
+// A figure; null when it is not finite (it does not apply, or was never reached).
+DocumentField number(const char* name, double value) {
+  if (!std::isfinite(value)) return {name, DocumentValue::null(), ""};
+  return {name, DocumentValue::of(value), ""};
 }
 
-SummaryField optional_number(const char* name, std::optional<double> value) {
-  return value ? number(name, *value) : SummaryField{name, SummaryField::Kind::kNull, ""};
+DocumentField optional_number(const char* name, std::optional<double> value) {
+  return value ? number(name, *value) : DocumentField{name, DocumentValue::null(), ""};
 }
 
-SummaryField text(const char* name, std::string value) {
-  return {name, SummaryField::Kind::kString, std::move(value)};
+DocumentField text(const char* name, std::string value) {
+  return {name, DocumentValue::of(std::move(value)), ""};
 }
 
-SummaryField boolean(const char* name, bool value) {
-  return {name, SummaryField::Kind::kBool, value ? "true" : "false"};
+DocumentField boolean(const char* name, bool value) {
+  return {name, DocumentValue::boolean(value), ""};
 }
 
-SummaryField null(const char* name) { return {name, SummaryField::Kind::kNull, ""}; }
+DocumentField null(const char* name) { return {name, DocumentValue::null(), ""}; }
 
-
-std::string csv_cell(const SummaryField& f) {
-  if (f.kind == SummaryField::Kind::kNull) return "";
-  if (f.kind != SummaryField::Kind::kString ||
-      f.text.find_first_of(",\"\n\r") == std::string::npos) {
-    return f.text;
+std::string csv_cell(const DocumentValue& v) {
+  if (v.kind == DocumentValue::Kind::kNull) return "";
+  const std::string cell = scalar_text(v);
+  if (v.kind != DocumentValue::Kind::kText || cell.find_first_of(",\"\n\r") == std::string::npos) {
+    return cell;
   }
   std::string out = "\"";
-  for (const char c : f.text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (const char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
-}
-
-// JSON value syntax is also valid YAML flow syntax.
-std::string json_value(const SummaryField& f) {
-  switch (f.kind) {
-    case SummaryField::Kind::kNull:
-      return "null";
-    case SummaryField::Kind::kString:
-      return json_string(f.text);
-    default:
-      return f.text;
-  }
 }
 
 }  // namespace
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          out += fmt::format("\\u{:04x}", static_cast<int>(c));
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
 std::optional<SummaryFormat> summary_format_for_path(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".yaml" || ext == ".yml") return SummaryFormat::kYaml;
-  if (ext == ".json") return SummaryFormat::kJson;
-  if (ext == ".csv") return SummaryFormat::kCsv;
-  return std::nullopt;
+  return enum_from_name(kSummaryFormatExtensions,
+                        std::filesystem::path(path).extension().string());
 }
 
-std::vector<SummaryField> run_summary_fields(const Scenario& scenario, const RunResult& result,
-                                             double wall_time) {
+Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time) {
   const RunMetrics& m = result.metrics;
   const bool tracking = m.has_reference;
   const auto tracked = [tracking](const char* name, double value) {
     return tracking ? number(name, value) : null(name);
   };
-  std::vector<SummaryField> f;
+  Document f;
   f.push_back(text("scenario", scenario.name));
   f.push_back(text("control", tracking ? "closed_loop" : "open_loop"));
   f.push_back(text("integrator", std::string(integrator_name(scenario.sim.integrator))));
@@ -129,36 +86,27 @@ std::vector<SummaryField> run_summary_fields(const Scenario& scenario, const Run
 
 std::vector<std::string> run_summary_columns() {
   std::vector<std::string> names;
-  for (const SummaryField& f : run_summary_fields(Scenario{}, RunResult{}, 0.0))
-    names.push_back(f.name);
+  for (const DocumentField& f : run_summary_fields(Scenario{}, RunResult{}, 0.0))
+    names.push_back(f.key);
   return names;
 }
 
-std::string format_run_summary(const std::vector<SummaryField>& fields, SummaryFormat format) {
-  std::string out;
+std::string format_run_summary(const Document& fields, SummaryFormat format) {
   switch (format) {
     case SummaryFormat::kYaml:
-      for (const SummaryField& f : fields) out += fmt::format("{}: {}\n", f.name, json_value(f));
-      break;
+      return render_document(fields, DocumentFormat::kYaml);
     case SummaryFormat::kJson:
-      out = "{\n";
-      for (std::size_t i = 0; i < fields.size(); ++i) {
-        out += fmt::format("  {}: {}{}\n", json_string(fields[i].name), json_value(fields[i]),
-                           i + 1 < fields.size() ? "," : "");
-      }
-      out += "}\n";
-      break;
+      return render_document(fields, DocumentFormat::kJson);
     case SummaryFormat::kCsv: {
       std::string header, row;
       for (std::size_t i = 0; i < fields.size(); ++i) {
-        header += (i > 0 ? "," : "") + fields[i].name;
-        row += (i > 0 ? "," : "") + csv_cell(fields[i]);
+        header += (i > 0 ? "," : "") + fields[i].key;
+        row += (i > 0 ? "," : "") + csv_cell(fields[i].value);
       }
-      out = header + "\n" + row + "\n";
-      break;
+      return header + "\n" + row + "\n";
     }
   }
-  return out;
+  unreachable();
 }
 
 }  // namespace tiltsim

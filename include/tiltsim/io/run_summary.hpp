@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tiltsim/core/enum_names.hpp"
+#include "tiltsim/io/document_writer.hpp"
 #include "tiltsim/sim/scenario.hpp"
 #include "tiltsim/sim/simulation.hpp"
 
@@ -16,26 +18,26 @@ namespace tiltsim {
 
 enum class SummaryFormat { kYaml, kJson, kCsv };
 
+// The file name extensions of each format, in the order messages list them.
+inline constexpr EnumNames<SummaryFormat, 4> kSummaryFormatExtensions = {{
+    {SummaryFormat::kYaml, ".yaml"},
+    {SummaryFormat::kYaml, ".yml"},
+    {SummaryFormat::kJson, ".json"},
+    {SummaryFormat::kCsv, ".csv"},
+}};
+
 // From the file name's extension: .yaml/.yml, .json, .csv (case-sensitive); empty otherwise.
 std::optional<SummaryFormat> summary_format_for_path(const std::string& path);
 
-struct SummaryField {
-  enum class Kind { kNumber, kString, kBool, kNull };
-  std::string name;  // with its unit: "rms_position_error_m"
-  Kind kind = Kind::kNull;
-  std::string text;  // numbers in shortest round-trip form; strings raw; bools "true"/"false"
-};
-
+// The record: one field per figure, each key with its unit ("rms_position_error_m"), each value a
+// number, string, boolean or null (no nesting), so that it is also one CSV row.
 // `wall_time` [s]: the caller's measure of the run (the library keeps no clock).
-std::vector<SummaryField> run_summary_fields(const Scenario& scenario, const RunResult& result,
-                                             double wall_time);
+Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time);
 
 // The field names in order (the CSV header), identical for every run.
 std::vector<std::string> run_summary_columns();
 
-std::string format_run_summary(const std::vector<SummaryField>& fields, SummaryFormat format);
-
-// `s` as a double-quoted string, valid in both JSON and YAML (control characters escaped).
-std::string json_string(const std::string& s);
+// YAML and JSON by document_writer.hpp; CSV as a header line and one row (null an empty cell).
+std::string format_run_summary(const Document& fields, SummaryFormat format);
 
 }  // namespace tiltsim

@@ -7,6 +7,8 @@
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/core/enum_names.hpp"
+#include "tiltsim/io/document_writer.hpp"
+#include "tiltsim/io/run_summary.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/trim/trim.hpp"
@@ -35,6 +37,7 @@ TEST_CASE("every enum table round-trips its names", "[enum_names]") {
   check_round_trip(kHoverModeNames);
   check_round_trip(kTrimFailureNames);
   check_round_trip(kConfigKindNames);
+  check_round_trip(kDocumentFormatNames);
 }
 
 TEST_CASE("the names are the spellings of the files and the output", "[enum_names]") {
@@ -46,14 +49,23 @@ TEST_CASE("the names are the spellings of the files and the output", "[enum_name
   CHECK(trim_failure_name(TrimFailure::kTiltLimit) == "tilt_limit");
   CHECK(trim_failure_name(TrimFailure::kSpeedLimit) == "speed_limit");
   CHECK(config_kind_name(ConfigKind::kGains) == "gains");
+  CHECK(document_format_from_name("text") == DocumentFormat::kText);
+}
+
+TEST_CASE("a table with two names for one enumerator reads both, writes the first",
+          "[enum_names]") {
+  CHECK(enum_from_name(kSummaryFormatExtensions, ".yml") == SummaryFormat::kYaml);
+  CHECK(enum_from_name(kSummaryFormatExtensions, ".yaml") == SummaryFormat::kYaml);
+  CHECK(enum_name(kSummaryFormatExtensions, SummaryFormat::kYaml) == ".yaml");
+  CHECK(enum_name(kSummaryFormatExtensions, SummaryFormat::kCsv) == ".csv");
 }
 
 TEST_CASE("name lists for messages, in table order", "[enum_names]") {
   CHECK(enum_name_list(kIntegratorNames) == "euler, rk4");
   CHECK(enum_name_list(kDynamicsModelNames) == "rigid_body, paper");
   CHECK(enum_name_list(kHoverModeNames) == "theorem, trim");
-  CHECK(enum_name_list(kTrimFailureNames, ", ", " or ") ==
-        "no_equilibrium, tilt_limit or speed_limit");
+  CHECK(enum_name_list(kDocumentFormatNames, " | ") == "yaml | json | text");
+  CHECK(enum_name_list(kSummaryFormatExtensions, ", ", " or ") == ".yaml, .yml, .json or .csv");
   static_assert(integrator_from_name("rk4") == Integrator::kRk4, "usable in constant expressions");
   static_assert(!lists_each_enumerator_in_order(EnumNames<Integrator, 2>{{
                     {Integrator::kRk4, "rk4"},

@@ -46,8 +46,8 @@ TEST_CASE("the same fields in the same order, whatever the run") {
   REQUIRE(closed.size() == columns.size());
   REQUIRE(failed.size() == columns.size());
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    CHECK(closed[i].name == columns[i]);
-    CHECK(failed[i].name == columns[i]);
+    CHECK(closed[i].key == columns[i]);
+    CHECK(failed[i].key == columns[i]);
   }
   CHECK(columns.front() == "scenario");
   CHECK(columns.back() == "wall_time_s");
