@@ -98,13 +98,15 @@ endif()
 add_executable(tiltsim
   src/cli/main.cpp
   src/cli/batch_command.cpp
-  src/cli/commands.cpp
   src/cli/diff_command.cpp
   src/cli/envelope_command.cpp
+  src/cli/exit_code.cpp
   src/cli/progress.cpp
   src/cli/run_arguments.cpp
+  src/cli/run_command.cpp
   src/cli/signal_cleanup.cpp
   src/cli/trim_command.cpp
+  src/cli/validate_command.cpp
 )
 target_link_libraries(tiltsim PRIVATE tiltsim_core CLI11::CLI11 fmt::fmt tiltsim_options)
 

@@ -17,14 +17,12 @@
 
 #include <fmt/format.h>
 
-#include "commands.hpp"
+#include "run_command.hpp"
 #include "run_arguments.hpp"
 #include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
 namespace {
-
-constexpr int kInternalError = 3;  // a job that threw, or whose worker died before finishing it
 
 struct Job {
   long line = 0;  // 1-based line in the jobs file
@@ -82,15 +80,16 @@ std::vector<Job> read_jobs(const std::string& path, bool quiet) {
 }
 
 // Runs one job as `tiltsim run` would; reports a non-zero exit with the job's line.
-int run_job(const std::string& jobs_path, const Job& job) {
-  int code = kInternalError;
+ExitCode run_job(const std::string& jobs_path, const Job& job) {
+  ExitCode code = ExitCode::kInternalError;
   try {
     code = run_command(job.options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tiltsim: internal error: %s\n", e.what());
   }
-  if (code != 0) {
-    std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line, code);
+  if (code != ExitCode::kOk) {
+    std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line,
+                 exit_status(code));
   }
   return code;
 }
@@ -98,12 +97,12 @@ int run_job(const std::string& jobs_path, const Job& job) {
 // The jobs' exit codes, each worker taking the next unstarted job from a counter shared by all
 // (an anonymous shared mapping: the workers are forked, not exec'd, and the program has no
 // threads). A job whose worker died keeps kInternalError.
-std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
+std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
                                 int workers) {
   const std::size_t n = jobs.size();
-  std::vector<int> codes(n, kInternalError);
+  std::vector<ExitCode> codes(n, ExitCode::kInternalError);
   // Here, one job after another: one worker, or no shared memory or no fork to be had.
-  auto run_here = [&](int* out) {
+  auto run_here = [&](ExitCode* out) {
     for (std::size_t i = 0; i < n; ++i) out[i] = run_job(jobs_path, jobs[i]);
   };
   if (workers <= 1) {
@@ -114,15 +113,16 @@ std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<
     std::atomic<long> next{0};
   };
   static_assert(std::atomic<long>::is_always_lock_free, "a lock-free counter works across processes");
-  const std::size_t bytes = sizeof(Shared) + n * sizeof(int);
+  const std::size_t bytes = sizeof(Shared) + n * sizeof(ExitCode);
   void* memory = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (memory == MAP_FAILED) {
     run_here(codes.data());
     return codes;
   }
   Shared* shared = new (memory) Shared;
-  int* shared_codes = reinterpret_cast<int*>(static_cast<char*>(memory) + sizeof(Shared));
-  std::fill(shared_codes, shared_codes + n, kInternalError);
+  ExitCode* shared_codes =
+      reinterpret_cast<ExitCode*>(static_cast<char*>(memory) + sizeof(Shared));
+  std::fill(shared_codes, shared_codes + n, ExitCode::kInternalError);
   std::fflush(nullptr);  // nothing buffered is copied into the workers
   std::vector<pid_t> pids;
   for (int w = 0; w < workers; ++w) {
@@ -132,7 +132,7 @@ std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<
         shared_codes[i] = run_job(jobs_path, jobs[static_cast<std::size_t>(i)]);
       }
       std::fflush(nullptr);
-      ::_exit(0);
+      ::_exit(exit_status(ExitCode::kOk));
     }
     if (pid < 0) break;  // fewer workers than asked; those started take every job
     pids.push_back(pid);
@@ -167,26 +167,26 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
   return cmd;
 }
 
-int batch_command(const BatchOptions& options) {
+ExitCode batch_command(const BatchOptions& options) {
   std::vector<Job> jobs;
   try {
     jobs = read_jobs(options.jobs_path, options.quiet);
   } catch (const InputError& e) {
     std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
+    return ExitCode::kBadInput;
   }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int asked = options.workers > 0 ? options.workers : static_cast<int>(cores);
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked),
                                                             std::max<std::size_t>(jobs.size(), 1)));
-  const std::vector<int> codes = run_on_workers(options.jobs_path, jobs, workers);
+  const std::vector<ExitCode> codes = run_on_workers(options.jobs_path, jobs, workers);
   long ok = 0, failed = 0, bad = 0, internal = 0;
-  int exit_code = 0;
-  for (const int code : codes) {
+  ExitCode exit_code = ExitCode::kOk;
+  for (const ExitCode code : codes) {
     exit_code = std::max(exit_code, code);
-    if (code == 0) ++ok;
-    else if (code == 1) ++failed;
-    else if (code == 2) ++bad;
+    if (code == ExitCode::kOk) ++ok;
+    else if (code == ExitCode::kFailure) ++failed;
+    else if (code == ExitCode::kBadInput) ++bad;
     else ++internal;
   }
   if (!options.quiet) {

@@ -1,6 +1,6 @@
 // `tiltsim batch JOBS`: many runs from one process. Each line of the jobs file holds the arguments
 // of one `tiltsim run` (blank lines and lines starting with '#' are skipped); the jobs run on N
-// worker processes forked once (-j, default: the number of cores), each taking the next job as it
+// worker processes forked once (-j; by default the number of cores), each taking the next job as it
 // finishes one, so a sweep pays the program's start once per worker instead of once per run. Each
 // job writes what `tiltsim run` with its arguments writes, byte for byte.
 // Exit code: the largest of the jobs' (0 ok, 1 a run failed, 2 bad input, 3 internal error); 2 with
@@ -10,6 +10,8 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "exit_code.hpp"
 
 namespace tiltsim::cli {
 
@@ -21,6 +23,6 @@ struct BatchOptions {
 
 CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options);
 
-int batch_command(const BatchOptions& options);
+ExitCode batch_command(const BatchOptions& options);
 
 }  // namespace tiltsim::cli

@@ -1,4 +1,5 @@
-// `tiltsim diff A.csv B.csv`: prints the comparison of csv_diff.hpp as a check-case style report.
+#include "diff_command.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -6,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
 #include "tiltsim/io/csv_diff.hpp"
 #include "tiltsim/io/csv_reader.hpp"
 #include "tiltsim/core/error.hpp"
@@ -80,23 +80,31 @@ void print_report(const DiffOptions& o, const CsvDiff& d) {
 
 }  // namespace
 
-int diff_command(const DiffOptions& options) {
-  CsvDiff diff;
-  try {
-    if (!(options.rtol >= 0.0) || !(options.atol >= 0.0)) {
-      throw InputError(
-          fmt::format("--rtol and --atol must be >= 0 (got {}, {})", options.rtol, options.atol));
-    }
-    const CsvTable a = read_csv_table(options.path_a);
-    const CsvTable b = read_csv_table(options.path_b);
-    diff = diff_csv(a, b, DiffTolerance{options.rtol, options.atol}, options.columns);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
+CLI::App* add_diff_subcommand(CLI::App& app, DiffOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "diff",
+      "Compare two CSV time series row by row (matched by t): exit 0 within tolerance, 1 outside it "
+      "(or NaN/inf, different columns or t's), 2 unreadable input");
+  cmd->add_option("a", options.path_a, "First CSV (A)")->required();
+  cmd->add_option("b", options.path_b, "Second CSV (B)")->required();
+  cmd->add_option("--rtol", options.rtol, "Relative tolerance (default 0)");
+  cmd->add_option("--atol", options.atol, "Absolute tolerance (default 0)");
+  cmd->add_option("--columns", options.columns, "Compare only these columns (comma-separated)")
+      ->delimiter(',');
+  return cmd;
+}
+
+ExitCode diff_command(const DiffOptions& options) {
+  if (!(options.rtol >= 0.0) || !(options.atol >= 0.0)) {
+    throw InputError(
+        fmt::format("--rtol and --atol must be >= 0 (got {}, {})", options.rtol, options.atol));
   }
+  const CsvTable a = read_csv_table(options.path_a);
+  const CsvTable b = read_csv_table(options.path_b);
+  const CsvDiff diff = diff_csv(a, b, DiffTolerance{options.rtol, options.atol}, options.columns);
   print_report(options, diff);
   std::fflush(stdout);
-  return diff.ok() ? 0 : 1;
+  return diff.ok() ? ExitCode::kOk : ExitCode::kFailure;
 }
 
 }  // namespace tiltsim::cli

@@ -1,3 +1,5 @@
+#include "envelope_command.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "tiltsim/trim/envelope.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/io/output_file.hpp"
-#include "trim_command.hpp"
 
 namespace tiltsim::cli {
 
@@ -25,44 +26,37 @@ CLI::App* add_envelope_subcommand(CLI::App& app, EnvelopeOptions& options) {
   return cmd;
 }
 
-int envelope_command(const EnvelopeOptions& options) {
-  Vehicle vehicle;
-  EnvelopeGrid grid;
-  try {
-    vehicle = load_vehicle(options.vehicle_path);
-    if (!(options.max_deg > 0.0 && options.max_deg < 90.0)) {
-      throw InputError(fmt::format("--max-deg: must lie in (0, 90) (got {})", options.max_deg));
-    }
-    // At most 1001 values per axis (a million attitudes).
-    if (!(options.step_deg > 0.0) || !std::isfinite(options.step_deg) ||
-        options.max_deg / options.step_deg > 500.0) {
-      throw InputError(
-          fmt::format("--step-deg: must be > 0 and at least --max-deg / 500 = {} (got {})",
-                      options.max_deg / 500.0, options.step_deg));
-    }
-    grid.max_deg = options.max_deg;
-    grid.step_deg = options.step_deg;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
+ExitCode envelope_command(const EnvelopeOptions& options) {
+  const Vehicle vehicle = load_vehicle(options.vehicle_path);
+  if (!(options.max_deg > 0.0 && options.max_deg < 90.0)) {
+    throw InputError(fmt::format("--max-deg: must lie in (0, 90) (got {})", options.max_deg));
   }
+  // At most 1001 values per axis (a million attitudes).
+  if (!(options.step_deg > 0.0) || !std::isfinite(options.step_deg) ||
+      options.max_deg / options.step_deg > 500.0) {
+    throw InputError(
+        fmt::format("--step-deg: must be > 0 and at least --max-deg / 500 = {} (got {})",
+                    options.max_deg / 500.0, options.step_deg));
+  }
+  EnvelopeGrid grid;
+  grid.max_deg = options.max_deg;
+  grid.step_deg = options.step_deg;
+  const std::vector<EnvelopePoint> points = compute_envelope(vehicle, grid, trim_limits(vehicle));
+  OutputFile file(options.output_path);  // one that cannot be opened: OutputError, kBadInput
   try {
-    const std::vector<EnvelopePoint> points = compute_envelope(vehicle, grid, trim_limits(vehicle));
-    OutputFile file(options.output_path);
     CsvWriter writer(file.get(), options.output_path);
     write_envelope(points, writer);
     writer.flush();
     file.commit();
-    long feasible = 0;
-    for (const EnvelopePoint& p : points) feasible += p.result.trim ? 1 : 0;
-    std::fprintf(stderr, "tiltsim: envelope: %ld of %zu attitudes can be held -> %s\n", feasible,
-                 points.size(),
-                 options.output_path == "-" ? "stdout" : options.output_path.c_str());
-  } catch (const OutputError& e) {
+  } catch (const OutputError& e) {  // opened, but writing failed (disk full, ...)
     std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 1;
+    return ExitCode::kFailure;
   }
-  return 0;
+  long feasible = 0;
+  for (const EnvelopePoint& p : points) feasible += p.result.trim ? 1 : 0;
+  std::fprintf(stderr, "tiltsim: envelope: %ld of %zu attitudes can be held -> %s\n", feasible,
+               points.size(), options.output_path == "-" ? "stdout" : options.output_path.c_str());
+  return ExitCode::kOk;
 }
 
 }  // namespace tiltsim::cli

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "commands.hpp"
+#include "run_command.hpp"
 
 namespace tiltsim::cli {
 

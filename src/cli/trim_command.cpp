@@ -104,22 +104,14 @@ CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options) {
   return cmd;
 }
 
-int trim_command(const TrimOptions& options) {
-  Vehicle vehicle;
+ExitCode trim_command(const TrimOptions& options) {
+  const Vehicle vehicle = load_vehicle(options.vehicle_path);
   EulerAngles attitude;
-  DocumentFormat format = DocumentFormat::kYaml;
-  try {
-    vehicle = load_vehicle(options.vehicle_path);
-    attitude.roll = attitude_angle("--roll-deg", options.roll_deg, true);
-    attitude.pitch = attitude_angle("--pitch-deg", options.pitch_deg, true);
-    attitude.yaw = attitude_angle("--yaw-deg", options.yaw_deg, false);
-    const auto parsed = document_format_from_name(options.format);
-    if (!parsed) throw InputError(fmt::format("--format: unknown format '{}'", options.format));
-    format = *parsed;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
-  }
+  attitude.roll = attitude_angle("--roll-deg", options.roll_deg, true);
+  attitude.pitch = attitude_angle("--pitch-deg", options.pitch_deg, true);
+  attitude.yaw = attitude_angle("--yaw-deg", options.yaw_deg, false);
+  const std::optional<DocumentFormat> format = document_format_from_name(options.format);
+  if (!format) throw InputError(fmt::format("--format: unknown format '{}'", options.format));
 
   const TrimResult result = solve_trim(vehicle, attitude, trim_limits(vehicle));
   Document doc = {
@@ -134,8 +126,8 @@ int trim_command(const TrimOptions& options) {
     doc.push_back({"theorem", theorem_report(vehicle, trim), "Theorems 1-2: Eq. (14), (21)"});
     const std::string n = note(vehicle, trim);
     if (!n.empty()) doc.push_back({"note", DocumentValue::of(n), ""});
-    std::fputs(render_document(doc, format).c_str(), stdout);
-    return 0;
+    std::fputs(render_document(doc, *format).c_str(), stdout);
+    return ExitCode::kOk;
   }
 
   const TrimInfeasible& why = *result.infeasible;
@@ -157,12 +149,12 @@ int trim_command(const TrimOptions& options) {
     doc.push_back({"nearest", DocumentValue::null(), why.nearest_reason});
     nearest_text = "; " + why.nearest_reason;
   }
-  std::fputs(render_document(doc, format).c_str(), stdout);
+  std::fputs(render_document(doc, *format).c_str(), stdout);
   std::fprintf(stderr, "tiltsim: error: no trim at roll %s deg, pitch %s deg: %s%s\n",
                fmt::format("{}", options.roll_deg).c_str(),
                fmt::format("{}", options.pitch_deg).c_str(), why.reason.c_str(),
                nearest_text.c_str());
-  return 1;
+  return ExitCode::kFailure;
 }
 
 }  // namespace tiltsim::cli

@@ -1,10 +1,12 @@
-// `tiltsim trim` (the exact tilted hover at one attitude) and `tiltsim envelope` (which attitudes
-// can be held, over a grid). Each returns the exit code: 0 ok, 1 no trim (trim) or the output could
-// not be written, 2 bad input or usage.
+// `tiltsim trim VEHICLE --roll-deg R --pitch-deg P`: the exact tilted hover at one attitude
+// (trim.hpp), reported as YAML, JSON or text on stdout.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "exit_code.hpp"
 
 namespace tiltsim::cli {
 
@@ -16,18 +18,11 @@ struct TrimOptions {
   std::string format = "yaml";
 };
 
-struct EnvelopeOptions {
-  std::string vehicle_path;
-  double step_deg = 1.0;                     // [deg]
-  double max_deg = 60.0;                     // [deg]
-  std::string output_path = "envelope.csv";  // "-": stdout
-};
-
-// Register the subcommands on `app`, filling `options` when parsed.
+// Registers the subcommand on `app`, filling `options` when parsed.
 CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options);
-CLI::App* add_envelope_subcommand(CLI::App& app, EnvelopeOptions& options);
 
-int trim_command(const TrimOptions& options);
-int envelope_command(const EnvelopeOptions& options);
+// kOk with a trim; kFailure when the attitude cannot be held (the report says why); throws
+// InputError for a bad vehicle file or argument.
+ExitCode trim_command(const TrimOptions& options);
 
 }  // namespace tiltsim::cli

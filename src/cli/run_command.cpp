@@ -1,13 +1,14 @@
-#include "commands.hpp"
+#include "run_command.hpp"
 
 #include <chrono>
 #include <cstdio>
-#include <memory>
 
 #include <fmt/format.h>
 
-#include "tiltsim/model/actuators.hpp"
+#include "progress.hpp"
+#include "run_arguments.hpp"
 #include "signal_cleanup.hpp"
+#include "tiltsim/model/actuators.hpp"
 #include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/io/csv_writer.hpp"
@@ -18,7 +19,6 @@
 #include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/io/timeseries.hpp"
 #include "tiltsim/core/version.hpp"
-#include "progress.hpp"
 
 namespace tiltsim::cli {
 namespace {
@@ -73,24 +73,19 @@ void warn_if_large(const Scenario& scenario, const std::string& out) {
                out == "-" ? "stdout" : out.c_str(), size.bytes / 1e9, size.rows, size.steps);
 }
 
-}  // namespace
-
-int run_command(const RunOptions& options) {
-  Scenario scenario;
+// The run; throws InputError for bad input and OutputError for an output that cannot be opened
+// (report_errors makes both kBadInput).
+ExitCode run(const RunOptions& options) {
   std::optional<SummaryFormat> summary_format;
-  try {
-    if (!options.summary_path.empty()) {
-      summary_format = summary_format_for_path(options.summary_path);
-      if (!summary_format) {
-        throw InputError(fmt::format("--summary {}: unknown format (name it .yaml, .yml, .json or .csv)",
-                                     options.summary_path));
-      }
+  if (!options.summary_path.empty()) {
+    summary_format = summary_format_for_path(options.summary_path);
+    if (!summary_format) {
+      throw InputError(fmt::format("--summary {}: unknown format (name it {})",
+                                   options.summary_path,
+                                   enum_name_list(kSummaryFormatExtensions, ", ", " or ")));
     }
-    scenario = load_scenario(options.scenario_path, options.overrides);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
   }
+  const Scenario scenario = load_scenario(options.scenario_path, options.overrides);
   for (const std::string& warning : actuator_step_warnings(
            scenario.vehicle.actuators, scenario.sim.dt, scenario.sim.integrator)) {
     std::fprintf(stderr, "tiltsim: warning: %s\n", warning.c_str());
@@ -98,20 +93,15 @@ int run_command(const RunOptions& options) {
   const std::string out = options.output_path.empty() ? scenario.name + ".csv" : options.output_path;
   warn_if_large(scenario, out);
   SignalCleanup cleanup;  // declared first, so disarmed only after `file` removed its temporary
-  std::unique_ptr<OutputFile> file;
-  try {
-    if (!options.dump_config_path.empty()) {
-      write_file(options.dump_config_path, effective_config_yaml(options.scenario_path, options.overrides,
-                                                                dump_header(options)));
-    }
-    file = std::make_unique<OutputFile>(out);
-  } catch (const OutputError& e) {  // a bad -o or --dump-config (no such directory, no permission)
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
+  if (!options.dump_config_path.empty()) {
+    write_file(options.dump_config_path, effective_config_yaml(options.scenario_path,
+                                                              options.overrides,
+                                                              dump_header(options)));
   }
-  cleanup.arm(file->temp_path());
+  OutputFile file(out);
+  cleanup.arm(file.temp_path());
   try {
-    CsvWriter writer(file->get(), out);
+    CsvWriter writer(file.get(), out);
     TimeseriesSink sink(writer, std::holds_alternative<ClosedLoop>(scenario.control),
                         actuator_model_active(scenario.vehicle.actuators));
     ProgressLine progress("tiltsim: " + scenario.name, options.progress && !options.quiet);
@@ -123,7 +113,7 @@ int run_command(const RunOptions& options) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.clear();
     writer.flush();
-    file->commit();
+    file.commit();
     if (summary_format) {
       write_file(options.summary_path,
                  format_run_summary(run_summary_fields(scenario, result, wall_time), *summary_format));
@@ -136,28 +126,25 @@ int run_command(const RunOptions& options) {
                    "%s\n",
                    fmt::format("{}", f.t).c_str(), describe(f).c_str(),
                    fmt::format("{}", result.t_end).c_str(), out.c_str());
-      return 1;
+      return ExitCode::kFailure;
     }
-  } catch (const OutputError& e) {
+  } catch (const OutputError& e) {  // the output opened, but writing it failed (disk full, ...)
     std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 1;
+    return ExitCode::kFailure;
   }
-  return 0;
+  return ExitCode::kOk;
 }
 
-int validate_command(const std::vector<std::string>& paths) {
-  static const char* const kKindNames[] = {"scenario", "vehicle", "gains"};
-  int status = 0;
-  for (const std::string& path : paths) {
-    try {
-      const ConfigKind kind = validate_config_file(path);
-      std::fprintf(stderr, "%s: ok (%s)\n", path.c_str(), kKindNames[static_cast<int>(kind)]);
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-      status = 2;
-    }
-  }
-  return status;
+}  // namespace
+
+CLI::App* add_run_subcommand(CLI::App& app, RunArguments& args) {
+  CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario and write its CSV time series");
+  add_run_options(*cmd, args);
+  return cmd;
+}
+
+ExitCode run_command(const RunOptions& options) {
+  return report_errors([&options] { return run(options); });
 }
 
 }  // namespace tiltsim::cli
