@@ -30,8 +30,10 @@ std::vector<double> values(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}
 std::vector<double> degrees(const Eigen::Vector4d& rad) {
   return {rad_to_deg(rad[0]), rad_to_deg(rad[1]), rad_to_deg(rad[2]), rad_to_deg(rad[3])};
 }
-std::vector<double> degrees(const EulerAngles& e) {
-  return {rad_to_deg(e.roll), rad_to_deg(e.pitch), rad_to_deg(e.yaw)};
+// A computed attitude [deg] on the ray from level hover to the request: roll and pitch scaled
+// there, the yaw the one given (`yaw_deg`, not its round trip through radians).
+std::vector<double> degrees(const EulerAngles& e, double yaw_deg) {
+  return {rad_to_deg(e.roll), rad_to_deg(e.pitch), yaw_deg};
 }
 
 // The actuators and residual of a trim (or of the theorems' operating point).
@@ -116,7 +118,10 @@ ExitCode trim_command(const TrimOptions& options) {
   const TrimResult result = solve_trim(vehicle, attitude, trim_limits(vehicle));
   Document doc = {
       {"vehicle", DocumentValue::of(options.vehicle_path), ""},
-      {"attitude_deg", DocumentValue::of(degrees(attitude)), "roll, pitch, yaw"},
+      // The degrees given, not their round trip through radians (15 would read 14.999999999999998).
+      {"attitude_deg",
+       DocumentValue::of(std::vector<double>{options.roll_deg, options.pitch_deg, options.yaw_deg}),
+       "roll, pitch, yaw"},
       {"feasible", DocumentValue::boolean(result.trim.has_value()), ""},
   };
   if (result.trim) {
@@ -136,7 +141,8 @@ ExitCode trim_command(const TrimOptions& options) {
   std::string nearest_text;
   if (why.nearest) {
     Document nearest = {
-        {"attitude_deg", DocumentValue::of(degrees(why.nearest->attitude)), "roll, pitch, yaw"},
+        {"attitude_deg", DocumentValue::of(degrees(why.nearest->attitude, options.yaw_deg)),
+         "roll, pitch, yaw"},
         {"binds_beyond", DocumentValue::of(why.nearest_reason), ""},
     };
     for (DocumentField& f : actuator_fields(*why.nearest)) nearest.push_back(std::move(f));

@@ -135,6 +135,12 @@ sed 's/hover: trim/hover: exact/' "$tmp/no_trim.yaml" >"$tmp/bad_mode.yaml"
 expect_exit 2 "bad hover mode" "$tiltsim" validate "$tmp/bad_mode.yaml"
 contains "$tmp/err" "unknown hover mode 'exact' (expected: theorem, trim)" "bad hover mode"
 
+# --- trim echoes the degrees given, not their round trip through radians (14.999999999999998) ---
+expect_exit 0 "trim echo" "$tiltsim" trim configs/vehicle.yaml --roll-deg 0 --pitch-deg 15 --yaw-deg 15
+contains "$tmp/out" "attitude_deg: [0, 15, 15]  # roll, pitch, yaw" "trim echo"
+expect_exit 0 "trim echo json" "$tiltsim" trim configs/vehicle.yaml --roll-deg 15 --pitch-deg 0 --format json
+contains "$tmp/out" '"attitude_deg": [15, 0, 0],' "trim echo json"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI trim check(s) failed" >&2
   exit 1
