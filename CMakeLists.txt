@@ -72,11 +72,13 @@ add_library(tiltsim_core STATIC
   src/io/csv_diff.cpp
   src/io/csv_reader.cpp
   src/io/csv_writer.cpp
+  src/io/document_writer.cpp
   src/io/output_estimate.cpp
   src/io/output_file.cpp
   src/io/run_summary.cpp
   src/io/timeseries.cpp
   # config/
+  src/config/checks.cpp
   src/config/input_guard.cpp
   src/config/loader.cpp
   src/config/model_keys.cpp
@@ -96,14 +98,15 @@ endif()
 add_executable(tiltsim
   src/cli/main.cpp
   src/cli/batch_command.cpp
-  src/cli/commands.cpp
   src/cli/diff_command.cpp
   src/cli/envelope_command.cpp
+  src/cli/exit_code.cpp
   src/cli/progress.cpp
-  src/cli/report.cpp
   src/cli/run_arguments.cpp
+  src/cli/run_command.cpp
   src/cli/signal_cleanup.cpp
   src/cli/trim_command.cpp
+  src/cli/validate_command.cpp
 )
 target_link_libraries(tiltsim PRIVATE tiltsim_core CLI11::CLI11 fmt::fmt tiltsim_options)
 

@@ -12,9 +12,11 @@ add_executable(tiltsim_tests
   unit/config/test_overrides.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
+  unit/core/test_enum_names.cpp
   unit/core/test_frames.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp
+  unit/io/test_document_writer.cpp
   unit/io/test_output_estimate.cpp
   unit/io/test_output_file.cpp
   unit/io/test_run_summary.cpp

@@ -20,14 +20,12 @@
 
 #include <fmt/format.h>
 
-#include "commands.hpp"
+#include "run_command.hpp"
 #include "run_arguments.hpp"
 #include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
 namespace {
-
-constexpr int kInternalError = 3;  // a job that threw, or whose worker died before finishing it
 
 struct Job {
   long line = 0;  // 1-based line in the jobs file
@@ -95,15 +93,16 @@ std::vector<Job> read_jobs(const std::string& path, bool quiet) {
 }
 
 // Runs one job as `tiltsim run` would; reports a non-zero exit with the job's line.
-int run_job(const std::string& jobs_path, const Job& job) {
-  int code = kInternalError;
+ExitCode run_job(const std::string& jobs_path, const Job& job) {
+  ExitCode code = ExitCode::kInternalError;
   try {
     code = run_command(job.options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tiltsim: internal error: %s\n", e.what());
   }
-  if (code != 0) {
-    std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line, code);
+  if (code != ExitCode::kOk) {
+    std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line,
+                 exit_status(code));
   }
   return code;
 }
@@ -119,7 +118,7 @@ std::string log_path(const Job& job) {
 // Runs one job with its records: its stderr in its log (--logs; a failure is also named, with its
 // log, on the batch's stderr), then one status line "LINE EXIT OUTPUT" (--status), written by one
 // write(2) to a file opened with O_APPEND, so the workers' lines never interleave.
-int run_and_record(const std::string& jobs_path, const Job& job, const JobRecords& records) {
+ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobRecords& records) {
   int saved_stderr = -1;
   if (records.logs) {
     const int log = ::open(log_path(job).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -133,18 +132,18 @@ int run_and_record(const std::string& jobs_path, const Job& job, const JobRecord
       ::close(log);
     }
   }
-  const int code = run_job(jobs_path, job);
+  const ExitCode code = run_job(jobs_path, job);
   if (saved_stderr >= 0) {
     std::fflush(stderr);
     ::dup2(saved_stderr, STDERR_FILENO);
     ::close(saved_stderr);
-    if (code != 0) {
+    if (code != ExitCode::kOk) {
       std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d (stderr in %s)\n", jobs_path.c_str(),
-                   job.line, code, log_path(job).c_str());
+                   job.line, exit_status(code), log_path(job).c_str());
     }
   }
   if (records.status_fd >= 0) {
-    const std::string line = fmt::format("{} {} {}\n", job.line, code, job.output);
+    const std::string line = fmt::format("{} {} {}\n", job.line, exit_status(code), job.output);
     if (::write(records.status_fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
       std::fprintf(stderr, "tiltsim: batch: %s:%ld: cannot write the status line: %s\n",
                    jobs_path.c_str(), job.line, std::strerror(errno));
@@ -156,12 +155,12 @@ int run_and_record(const std::string& jobs_path, const Job& job, const JobRecord
 // The jobs' exit codes, each worker taking the next unstarted job from a counter shared by all
 // (an anonymous shared mapping: the workers are forked, not exec'd, and the program has no
 // threads). A job whose worker died keeps kInternalError.
-std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
+std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
                                 int workers, const JobRecords& records) {
   const std::size_t n = jobs.size();
-  std::vector<int> codes(n, kInternalError);
+  std::vector<ExitCode> codes(n, ExitCode::kInternalError);
   // Here, one job after another: one worker, or no shared memory or no fork to be had.
-  auto run_here = [&](int* out) {
+  auto run_here = [&](ExitCode* out) {
     for (std::size_t i = 0; i < n; ++i) out[i] = run_and_record(jobs_path, jobs[i], records);
   };
   if (workers <= 1) {
@@ -172,15 +171,16 @@ std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<
     std::atomic<long> next{0};
   };
   static_assert(std::atomic<long>::is_always_lock_free, "a lock-free counter works across processes");
-  const std::size_t bytes = sizeof(Shared) + n * sizeof(int);
+  const std::size_t bytes = sizeof(Shared) + n * sizeof(ExitCode);
   void* memory = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (memory == MAP_FAILED) {
     run_here(codes.data());
     return codes;
   }
   Shared* shared = new (memory) Shared;
-  int* shared_codes = reinterpret_cast<int*>(static_cast<char*>(memory) + sizeof(Shared));
-  std::fill(shared_codes, shared_codes + n, kInternalError);
+  ExitCode* shared_codes =
+      reinterpret_cast<ExitCode*>(static_cast<char*>(memory) + sizeof(Shared));
+  std::fill(shared_codes, shared_codes + n, ExitCode::kInternalError);
   std::fflush(nullptr);  // nothing buffered is copied into the workers
   std::vector<pid_t> pids;
   for (int w = 0; w < workers; ++w) {
@@ -190,7 +190,7 @@ std::vector<int> run_on_workers(const std::string& jobs_path, const std::vector<
         shared_codes[i] = run_and_record(jobs_path, jobs[static_cast<std::size_t>(i)], records);
       }
       std::fflush(nullptr);
-      ::_exit(0);
+      ::_exit(exit_status(ExitCode::kOk));
     }
     if (pid < 0) break;  // fewer workers than asked; those started take every job
     pids.push_back(pid);
@@ -232,13 +232,13 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
   return cmd;
 }
 
-int batch_command(const BatchOptions& options) {
+ExitCode batch_command(const BatchOptions& options) {
   std::vector<Job> jobs;
   try {
     jobs = read_jobs(options.jobs_path, options.quiet);
   } catch (const InputError& e) {
     std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return 2;
+    return ExitCode::kBadInput;
   }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int asked = options.workers > 0 ? options.workers : static_cast<int>(cores);
@@ -252,18 +252,18 @@ int batch_command(const BatchOptions& options) {
     if (records.status_fd < 0) {
       std::fprintf(stderr, "tiltsim: error: --status: %s: %s\n", options.status_path.c_str(),
                    std::strerror(errno));
-      return 2;
+      return ExitCode::kBadInput;
     }
   }
-  const std::vector<int> codes = run_on_workers(options.jobs_path, jobs, workers, records);
+  const std::vector<ExitCode> codes = run_on_workers(options.jobs_path, jobs, workers, records);
   if (records.status_fd >= 0) ::close(records.status_fd);
   long ok = 0, failed = 0, bad = 0, internal = 0;
-  int exit_code = 0;
-  for (const int code : codes) {
+  ExitCode exit_code = ExitCode::kOk;
+  for (const ExitCode code : codes) {
     exit_code = std::max(exit_code, code);
-    if (code == 0) ++ok;
-    else if (code == 1) ++failed;
-    else if (code == 2) ++bad;
+    if (code == ExitCode::kOk) ++ok;
+    else if (code == ExitCode::kFailure) ++failed;
+    else if (code == ExitCode::kBadInput) ++bad;
     else ++internal;
   }
   if (!options.quiet) {

@@ -1,6 +1,6 @@
 // `tiltsim batch JOBS`: many runs from one process. Each line of the jobs file holds the arguments
 // of one `tiltsim run` (blank lines and lines starting with '#' are skipped); the jobs run on N
-// worker processes forked once (-j, default: the number of cores), each taking the next job as it
+// worker processes forked once (-j; by default the number of cores), each taking the next job as it
 // finishes one, so a sweep pays the program's start once per worker instead of once per run. Each
 // job writes what `tiltsim run` with its arguments writes, byte for byte.
 // --status FILE records each finished job as it ends (so an interrupted batch shows what finished);
@@ -12,6 +12,8 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "exit_code.hpp"
 
 namespace tiltsim::cli {
 
@@ -25,6 +27,6 @@ struct BatchOptions {
 
 CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options);
 
-int batch_command(const BatchOptions& options);
+ExitCode batch_command(const BatchOptions& options);
 
 }  // namespace tiltsim::cli

@@ -117,4 +117,10 @@ sed 's/hover: trim/hover: exact/' "$tmp/no_trim.yaml" >"$tmp/bad_mode.yaml"
 expect_exit "bad hover mode" 2 "$tiltsim" validate "$tmp/bad_mode.yaml"
 expect_in "bad hover mode" "$tmp/err" "unknown hover mode 'exact' (expected: theorem, trim)"
 
+# --- trim echoes the degrees given, not their round trip through radians (14.999999999999998) ---
+expect_exit "trim echo" 0 "$tiltsim" trim configs/vehicle.yaml --roll-deg 0 --pitch-deg 15 --yaw-deg 15
+expect_in "trim echo" "$tmp/out" "attitude_deg: [0, 15, 15]  # roll, pitch, yaw"
+expect_exit "trim echo json" 0 "$tiltsim" trim configs/vehicle.yaml --roll-deg 15 --pitch-deg 0 --format json
+expect_in "trim echo json" "$tmp/out" '"attitude_deg": [15, 0, 0],'
+
 finish
