@@ -9,6 +9,7 @@
 #include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/trim/envelope.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "tiltsim/io/output_file.hpp"
 
 namespace tiltsim::cli {
@@ -28,8 +29,9 @@ CLI::App* add_envelope_subcommand(CLI::App& app, EnvelopeOptions& options) {
 
 ExitCode envelope_command(const EnvelopeOptions& options) {
   const Vehicle vehicle = load_vehicle(options.vehicle_path);
-  if (!(options.max_deg > 0.0 && options.max_deg < 90.0)) {
-    throw InputError(fmt::format("--max-deg: must lie in (0, 90) (got {})", options.max_deg));
+  if (!(options.max_deg > 0.0 && options.max_deg < kAttitudeDomainDeg)) {
+    throw InputError(fmt::format("--max-deg: must lie in (0, {}) (got {})", kAttitudeDomainDeg,
+                                 options.max_deg));
   }
   // At most 1001 values per axis (a million attitudes).
   if (!(options.step_deg > 0.0) || !std::isfinite(options.step_deg) ||

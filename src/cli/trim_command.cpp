@@ -18,16 +18,18 @@ namespace {
 
 // An attitude angle from the command line: finite and, for roll and pitch, inside (-90, 90) deg.
 double attitude_angle(const char* option, double value_deg, bool bounded) {
-  if (!std::isfinite(value_deg) || (bounded && !(std::abs(value_deg) < 90.0))) {
+  if (!std::isfinite(value_deg) || (bounded && !(std::abs(value_deg) < kAttitudeDomainDeg))) {
     throw InputError(fmt::format("{}: must lie in {} (got {})", option,
-                                 bounded ? "(-90, 90) degrees" : "the finite numbers", value_deg));
+                                 bounded ? fmt::format("(-{0}, {0}) degrees", kAttitudeDomainDeg)
+                                         : std::string("the finite numbers"),
+                                 value_deg));
   }
   return deg_to_rad(value_deg);
 }
 
-std::vector<double> values(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
+std::vector<double> values(const RotorVector& v) { return {v[0], v[1], v[2], v[3]}; }
 std::vector<double> values(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
-std::vector<double> degrees(const Eigen::Vector4d& rad) {
+std::vector<double> degrees(const RotorVector& rad) {
   return {rad_to_deg(rad[0]), rad_to_deg(rad[1]), rad_to_deg(rad[2]), rad_to_deg(rad[3])};
 }
 // A computed attitude [deg] on the ray from level hover to the request: roll and pitch scaled
@@ -54,9 +56,9 @@ DocumentValue theorem_report(const Vehicle& vehicle, const Trim& trim) {
   // Theorem 1 covers pure roll, Theorem 2 pure pitch (and both level hover).
   if (a.roll != 0.0 && a.pitch != 0.0) return DocumentValue::null();
   const Trim theorem = evaluate_trim(vehicle, a, theorem_hover(vehicle, a));
-  const Eigen::Vector4d speed_difference =
+  const RotorVector speed_difference =
       trim.actuators.rotor_speeds - theorem.actuators.rotor_speeds;
-  const Eigen::Vector4d tilt_difference = trim.actuators.tilts - theorem.actuators.tilts;
+  const RotorVector tilt_difference = trim.actuators.tilts - theorem.actuators.tilts;
   Document difference;
   difference.push_back({"rotor_speeds", DocumentValue::of(values(speed_difference)), "rad/s"});
   difference.push_back({"tilt_deg", DocumentValue::of(degrees(tilt_difference)), "deg"});

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/allocation.hpp"
 
 namespace tiltsim {
 
@@ -36,20 +37,21 @@ Eigen::Vector3d non_negative3(const YamlValue& v) {
   return x;
 }
 
-Eigen::Vector4d rotor_speeds(const YamlValue& v) {
-  const Eigen::Vector4d w = v.as_vector4();
-  for (int i = 0; i < 4; ++i) {
+RotorVector rotor_speeds(const YamlValue& v) {
+  const RotorVector w = v.as_vector4();
+  for (int i = 0; i < kNumRotors; ++i) {
     if (w[i] < 0.0) v.fail(fmt::format("element {} must be >= 0 (got {})", i, w[i]));
   }
   return w;
 }
 
-Eigen::Vector4d tilts_from_degrees(const YamlValue& v) {
-  const Eigen::Vector4d deg = v.as_vector4();
-  Eigen::Vector4d rad;
-  for (int i = 0; i < 4; ++i) {
-    if (!(std::abs(deg[i]) < 90.0)) {
-      v.fail(fmt::format("element {} must lie in (-90, 90) degrees (got {})", i, deg[i]));
+RotorVector tilts_from_degrees(const YamlValue& v) {
+  const RotorVector deg = v.as_vector4();
+  RotorVector rad;
+  for (int i = 0; i < kNumRotors; ++i) {
+    if (!(std::abs(deg[i]) < kTiltDomainDeg)) {
+      v.fail(fmt::format("element {0} must lie in (-{2}, {2}) degrees (got {1})", i, deg[i],
+                         kTiltDomainDeg));
     }
     rad[i] = deg_to_rad(deg[i]);
   }

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "config/yaml_reader.hpp"
+#include "tiltsim/core/state.hpp"
 
 namespace tiltsim {
 
@@ -14,10 +15,10 @@ Eigen::Vector3d positive3(const YamlValue& v);      // three numbers, each > 0
 Eigen::Vector3d non_negative3(const YamlValue& v);  // three numbers, each >= 0
 
 // Four rotor speeds [rad/s], each >= 0.
-Eigen::Vector4d rotor_speeds(const YamlValue& v);
+RotorVector rotor_speeds(const YamlValue& v);
 
 // Four tilts given in degrees, each in (-90, 90) (at +-90 deg the thrust is horizontal); returned
 // in radians.
-Eigen::Vector4d tilts_from_degrees(const YamlValue& v);
+RotorVector tilts_from_degrees(const YamlValue& v);
 
 }  // namespace tiltsim

@@ -35,7 +35,9 @@ double schedule_time(const YamlValue& v, const double* previous) {
 // A hover-attitude reference angle: |angle| < 90 deg, where the Theorem 1-2 hover exists.
 double hover_angle(const YamlValue& v) {
   const double deg = v.as_double();
-  if (!(std::abs(deg) < 90.0)) v.fail(fmt::format("must lie in (-90, 90) degrees (got {})", deg));
+  if (!(std::abs(deg) < kAttitudeDomainDeg)) {
+    v.fail(fmt::format("must lie in (-{1}, {1}) degrees (got {0})", deg, kAttitudeDomainDeg));
+  }
   return deg_to_rad(deg);
 }
 
@@ -81,8 +83,8 @@ Gains read_gains(const YamlValue& value) {
   for (const auto& [key, field] : fields) *field = non_negative(m.required(key));
   const YamlValue limit = m.required("max_attitude_correction_deg");
   const double limit_deg = limit.as_double();
-  if (!(limit_deg > 0.0 && limit_deg < 90.0)) {
-    limit.fail(fmt::format("must lie in (0, 90) degrees (got {})", limit_deg));
+  if (!(limit_deg > 0.0 && limit_deg < kAttitudeDomainDeg)) {
+    limit.fail(fmt::format("must lie in (0, {}) degrees (got {})", kAttitudeDomainDeg, limit_deg));
   }
   g.max_attitude_correction = deg_to_rad(limit_deg);
   m.finish();

@@ -4,6 +4,7 @@
 
 #include "config/checks.hpp"
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/allocation.hpp"
 
 namespace tiltsim {
 namespace {
@@ -39,8 +40,9 @@ void read_actuator_keys(MapReader& m, ActuatorParams& a) {
   if (m.has("tilt_limits_deg")) {
     const YamlValue v = m.optional("tilt_limits_deg");
     const Range r = read_range(v);
-    if (!(r.min > -90.0 && r.max < 90.0)) {
-      v.fail(fmt::format("must lie in (-90, 90) degrees (got [{}, {}])", r.min, r.max));
+    if (!(r.min > -kTiltDomainDeg && r.max < kTiltDomainDeg)) {
+      v.fail(fmt::format("must lie in (-{2}, {2}) degrees (got [{0}, {1}])", r.min, r.max,
+                         kTiltDomainDeg));
     }
     a.min_tilt = deg_to_rad(r.min);
     a.max_tilt = deg_to_rad(r.max);

@@ -18,8 +18,8 @@ bool same_bits(const EulerAngles& a, const EulerAngles& b) {
 }
 
 bool same_bits(const ActuatorValues& a, const ActuatorValues& b) {
-  return same_bits(a.rotor_speeds.data(), b.rotor_speeds.data(), 4) &&
-         same_bits(a.tilts.data(), b.tilts.data(), 4);
+  return same_bits(a.rotor_speeds.data(), b.rotor_speeds.data(), kNumRotors) &&
+         same_bits(a.tilts.data(), b.tilts.data(), kNumRotors);
 }
 
 }  // namespace

@@ -53,8 +53,8 @@ void TimeseriesSink::write(const Sample& sample) {
     v[count++] = rad_to_deg(wrap_angle(r.attitude.yaw));
   }
   if (commands_ && sample.command != nullptr) {
-    for (int i = 0; i < 4; ++i) v[count++] = sample.command->rotor_speeds[i];
-    for (int i = 0; i < 4; ++i) v[count++] = rad_to_deg(sample.command->tilts[i]);
+    for (int i = 0; i < kNumRotors; ++i) v[count++] = sample.command->rotor_speeds[i];
+    for (int i = 0; i < kNumRotors; ++i) v[count++] = rad_to_deg(sample.command->tilts[i]);
   }
   writer_.row(v.data(), count);
 }

@@ -70,7 +70,7 @@ ActuatorDrive actuator_drive(const ActuatorParams& p, const ActuatorValues& comm
       (command.tilts.array() < p.min_tilt).any() || (command.tilts.array() > p.max_tilt).any();
   if (!servo_slew_limited(p)) return d;
   const double rate = p.max_tilt_rate;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kNumRotors; ++i) {
     const double gap = d.target.tilts[i] - actual.tilts[i];
     // The rate the servo asks for: a lag's (F11), or the whole gap within the step when ideal.
     const double wanted = servo_ideal(p) ? gap / dt : gap / p.servo_time_constant;
@@ -90,7 +90,7 @@ ActuatorValues actuators_at_step_start(const ActuatorParams& p, const ActuatorVa
 
 void settle_actuators(const ActuatorParams& p, const ActuatorDrive& drive, ActuatorValues& actual) {
   if (!(servo_ideal(p) && servo_slew_limited(p))) return;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kNumRotors; ++i) {
     // The slope was not clamped: the ramp covered the whole gap within this step.
     if (std::abs(drive.tilt_slope[i]) < p.max_tilt_rate) actual.tilts[i] = drive.target.tilts[i];
   }

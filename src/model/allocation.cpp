@@ -34,8 +34,8 @@ Eigen::Vector3d thrust_axis_B(int index, double tilt) {
   unreachable();  // index is 0..3 (asserted above)
 }
 
-Wrench rotor_wrench_B(const Vehicle& vehicle, const Eigen::Vector4d& rotor_speeds,
-                      const Eigen::Vector4d& tilts) {
+Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
+                      const RotorVector& tilts) {
   // docs/model.md Eq. (M7).
   // The four axes first: their sin/cos calls are independent, so the CPU overlaps them (the
   // same operations, and the sums below in the same order).
@@ -63,7 +63,7 @@ const Eigen::Matrix4d& mixing_matrix() {
   return kMixing;
 }
 
-Eigen::Vector4d pair_tilts(double tilt_1, double tilt_2) {
+RotorVector pair_tilts(double tilt_1, double tilt_2) {
   return {tilt_1, tilt_2, -tilt_1, -tilt_2};
 }
 

@@ -5,8 +5,8 @@
 
 namespace tiltsim {
 
-Eigen::Vector3d paper_rotor_force_W(const EulerAngles& e, const Eigen::Vector4d& F,
-                                    const Eigen::Vector4d& tilts) {
+Eigen::Vector3d paper_rotor_force_W(const EulerAngles& e, const RotorVector& F,
+                                    const RotorVector& tilts) {
   const double cf = std::cos(e.roll), sf = std::sin(e.roll);
   const double ct = std::cos(e.pitch), st = std::sin(e.pitch);
   const double cp = std::cos(e.yaw), sp = std::sin(e.yaw);
@@ -28,8 +28,8 @@ Eigen::Vector3d paper_rotor_force_W(const EulerAngles& e, const Eigen::Vector4d&
   return {x, y, z};
 }
 
-Eigen::Vector3d paper_rotor_torque_B(double l, const Eigen::Vector4d& F, const Eigen::Vector4d& M,
-                                     const Eigen::Vector4d& tilts) {
+Eigen::Vector3d paper_rotor_torque_B(double l, const RotorVector& F, const RotorVector& M,
+                                     const RotorVector& tilts) {
   const double s1 = std::sin(tilts[0]), s2 = std::sin(tilts[1]), s3 = std::sin(tilts[2]),
                s4 = std::sin(tilts[3]);
   const double c1 = std::cos(tilts[0]), c2 = std::cos(tilts[1]), c3 = std::cos(tilts[2]),
@@ -73,9 +73,9 @@ StateDot paper_derivative(const Vehicle& vehicle, const State& state, const Actu
     undefined.w_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
     return undefined;
   }
-  const Eigen::Vector4d w2 = applied.rotor_speeds.cwiseProduct(applied.rotor_speeds);
-  const Eigen::Vector4d thrusts = vehicle.thrust_coefficient * w2;  // Eq. (3)
-  const Eigen::Vector4d moments = vehicle.torque_coefficient * w2;  // Eq. (5)
+  const RotorVector w2 = applied.rotor_speeds.cwiseProduct(applied.rotor_speeds);
+  const RotorVector thrusts = vehicle.thrust_coefficient * w2;  // Eq. (3)
+  const RotorVector moments = vehicle.torque_coefficient * w2;  // Eq. (5)
   const Eigen::Vector3d& w = state.w_WB_B;
 
   StateDot d;

@@ -35,15 +35,15 @@ std::optional<Violation> check_limits(const Vehicle& vehicle, const TrimUnknowns
     if (!first) first = failure;
     texts.push_back(std::move(text));
   };
-  const Eigen::Vector4d tilts = pair_tilts(u.tilt_1, u.tilt_2);
+  const RotorVector tilts = pair_tilts(u.tilt_1, u.tilt_2);
   for (int i = 0; i < kNumRotors; ++i) {
     const double t = tilts[i];
-    const bool in_domain = t > -0.5 * kPi && t < 0.5 * kPi;
+    const bool in_domain = t > -kTiltDomain && t < kTiltDomain;
     if (!in_domain || t < limits.tilt_min || t > limits.tilt_max) {
       add(TrimFailure::kTiltLimit,
           fmt::format("tilt limit: rotor {} needs a tilt of {} deg, outside [{}, {}] deg{}", i + 1,
-                      deg(t), deg(std::max(limits.tilt_min, -0.5 * kPi)),
-                      deg(std::min(limits.tilt_max, 0.5 * kPi)),
+                      deg(t), deg(std::max(limits.tilt_min, -kTiltDomain)),
+                      deg(std::min(limits.tilt_max, kTiltDomain)),
                       in_domain ? "" : " (at +-90 deg the thrust is horizontal)"));
     }
   }

@@ -29,7 +29,7 @@ Wrench unit_rotor_wrench(const Vehicle& vehicle, int index, double tilt) {
 // Rotor tilts (theta_1, theta_2, -theta_1, -theta_2) and d(tilt_i)/d(pair tilt): +1, +1, -1, -1.
 constexpr double kPairSign[kNumRotors] = {+1.0, +1.0, -1.0, -1.0};
 
-Eigen::Vector4d rotor_tilts(const TrimUnknowns& u) { return pair_tilts(u.tilt_1, u.tilt_2); }
+RotorVector rotor_tilts(const TrimUnknowns& u) { return pair_tilts(u.tilt_1, u.tilt_2); }
 
 // max(|r_F|, |r_tau|) / (m g) of a residual r = (r_F, r_tau) [N].
 double relative_norm(const Vector6d& r, const Vehicle& vehicle) {
@@ -71,9 +71,9 @@ Vector6d pack(const TrimUnknowns& u) {
 
 TrimUnknowns unpack(const Vector6d& x) {
   TrimUnknowns u;
-  u.thrusts = x.head<4>();
-  u.tilt_1 = x[4];
-  u.tilt_2 = x[5];
+  u.thrusts = x.head<kNumRotors>();
+  u.tilt_1 = x[kTilt1Unknown];
+  u.tilt_2 = x[kTilt1Unknown + 1];
   return u;
 }
 
@@ -99,7 +99,7 @@ TrimEquations::TrimEquations(const Vehicle& vehicle, const EulerAngles& attitude
 
 Vector6d TrimEquations::residual(const TrimUnknowns& u) const {
   // docs/trim.md Eq. (T1).
-  const Eigen::Vector4d tilts = rotor_tilts(u);
+  const RotorVector tilts = rotor_tilts(u);
   Eigen::Vector3d f_B = Eigen::Vector3d::Zero(), tau_B = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumRotors; ++i) {
     const Wrench w = unit_rotor_wrench(vehicle_, i, tilts[i]);
@@ -117,14 +117,14 @@ Matrix6d TrimEquations::jacobian(const TrimUnknowns& u) const {
   // d a_i / d theta_i = a_i(theta_i + pi/2) (Eq. (M6): a_i = cos(theta_i) e_z + sin(theta_i) b_i
   // with b_i fixed), so each tilt column is the unit wrench at the tilt turned by a right angle,
   // times T_i and the chain-rule sign of theta_3 = -theta_1, theta_4 = -theta_2.
-  const Eigen::Vector4d tilts = rotor_tilts(u);
+  const RotorVector tilts = rotor_tilts(u);
   Matrix6d J = Matrix6d::Zero();
   for (int i = 0; i < kNumRotors; ++i) {
     const Wrench w = unit_rotor_wrench(vehicle_, i, tilts[i]);
     J.block<3, 1>(0, i) = R_WB_ * w.f_B;
     J.block<3, 1>(3, i) = w.tau_B / vehicle_.arm_length;
     const Wrench dw = unit_rotor_wrench(vehicle_, i, tilts[i] + 0.5 * kPi);
-    const int pair_column = 4 + i % 2;  // rotors 1, 3 -> theta_1; rotors 2, 4 -> theta_2
+    const int pair_column = kTilt1Unknown + i % 2;  // rotors 1, 3 -> theta_1; 2, 4 -> theta_2
     const double scale = u.thrusts[i] * kPairSign[i];
     J.block<3, 1>(0, pair_column) += scale * (R_WB_ * dw.f_B);
     J.block<3, 1>(3, pair_column) += scale * (dw.tau_B / vehicle_.arm_length);

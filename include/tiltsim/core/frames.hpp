@@ -24,6 +24,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
 constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
 
+// The domain of a roll or pitch angle given as input (a hover attitude, a trim, an attitude
+// correction): |angle| < 90 deg, where z_B still points up and the Z-Y-X angles are regular.
+constexpr double kAttitudeDomainDeg = 90.0;  // [deg]
+
 // Z-Y-X Euler angles of R_WB = Rz(yaw) Ry(pitch) Rx(roll).
 struct EulerAngles {
   double roll = 0.0;   // [rad] phi

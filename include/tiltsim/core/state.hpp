@@ -6,11 +6,15 @@
 
 namespace tiltsim {
 
+// The vehicle has four rotors; rotor i (1-based, as in the paper) is element i-1 of a RotorVector.
+constexpr int kNumRotors = 4;
+using RotorVector = Eigen::Matrix<double, kNumRotors, 1>;  // one value per rotor
+
 // Rotor speeds and tilts, element i-1 for rotor i. Used both for commands (controller output,
 // open-loop schedule) and for the values applied to the dynamics.
 struct ActuatorValues {
-  Eigen::Vector4d rotor_speeds{0, 0, 0, 0};  // [rad/s] w_1..w_4
-  Eigen::Vector4d tilts{0, 0, 0, 0};         // [rad] theta_1..theta_4 (see allocation.hpp)
+  RotorVector rotor_speeds = RotorVector::Zero();  // [rad/s] w_1..w_4
+  RotorVector tilts = RotorVector::Zero();         // [rad] theta_1..theta_4 (see allocation.hpp)
 };
 
 // Rigid-body state. Attitude is carried as a unit quaternion; Euler angles appear only at the

@@ -36,7 +36,7 @@ struct ActuatorSaturation {
 // What the actuators follow over one step, fixed at its start.
 struct ActuatorDrive {
   ActuatorValues target;                   // the command clamped into the limits [rad/s], [rad]
-  Eigen::Vector4d tilt_slope{0, 0, 0, 0};  // [rad/s] ramp of an ideal, slew-limited servo
+  RotorVector tilt_slope = RotorVector::Zero();  // [rad/s] ramp of an ideal, slew-limited servo
   ActuatorSaturation saturated;
 };
 
@@ -59,8 +59,8 @@ bool actuators_held_over_step(const ActuatorParams& params);
 
 // Rates of the actual values at a point inside the step.
 struct ActuatorRates {
-  Eigen::Vector4d rotor_accelerations{0, 0, 0, 0};  // [rad/s^2] w_dot_i
-  Eigen::Vector4d tilt_rates{0, 0, 0, 0};           // [rad/s] theta_dot_i
+  RotorVector rotor_accelerations = RotorVector::Zero();  // [rad/s^2] w_dot_i
+  RotorVector tilt_rates = RotorVector::Zero();           // [rad/s] theta_dot_i
 };
 
 ActuatorRates actuator_rates(const ActuatorParams& params, const ActuatorValues& actual,

@@ -13,11 +13,15 @@
 
 #include <Eigen/Core>
 
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {
 
-constexpr int kNumRotors = 4;
+// The domain of a rotor tilt: |theta_i| < 90 deg; at +-90 deg the thrust is horizontal (Eq. (M7)).
+constexpr double kTiltDomainDeg = 90.0;         // [deg]
+constexpr double kTiltDomain = 0.5 * kPi;       // [rad]
 
 // sigma_i: sign of rotor i's reaction torque along its thrust axis (the yaw signs of Eq. (4)).
 constexpr std::array<double, kNumRotors> kSpinDirection = {+1.0, -1.0, +1.0, -1.0};
@@ -36,14 +40,14 @@ struct Wrench {
 
 // Wrench of the four rotors about the centre of mass (no drag):
 // f_B = sum Kf w_i^2 a_i, tau_B = sum (r_i x Kf w_i^2 a_i + sigma_i Km w_i^2 a_i). Eq. (M7).
-Wrench rotor_wrench_B(const Vehicle& vehicle, const Eigen::Vector4d& rotor_speeds,
-                      const Eigen::Vector4d& tilts);
+Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
+                      const RotorVector& tilts);
 
 // Eq. (19): rotor speeds from (w_h + dw_f, dw_phi, dw_theta, dw_psi), as printed.
 const Eigen::Matrix4d& mixing_matrix();
 
 // Tilts of the parallel pairs: theta_3 = -theta_1 and theta_4 = -theta_2 (Theorems 1-2; Eq. (21)
 // as corrected, docs/model.md erratum E5).
-Eigen::Vector4d pair_tilts(double tilt_1, double tilt_2);
+RotorVector pair_tilts(double tilt_1, double tilt_2);
 
 }  // namespace tiltsim

@@ -29,13 +29,13 @@ constexpr double kPaperModelMinCosPitch = 1e-3;
 
 // Eq. (8) expanded, Eq. (F1): the rotor force in W [N] from the attitude, the per-rotor thrusts
 // F_i = Kf w_i^2 [N] and the tilts theta_i [rad]. Equals R_WB sum F_i a_i.
-Eigen::Vector3d paper_rotor_force_W(const EulerAngles& attitude, const Eigen::Vector4d& thrusts,
-                                    const Eigen::Vector4d& tilts);
+Eigen::Vector3d paper_rotor_force_W(const EulerAngles& attitude, const RotorVector& thrusts,
+                                    const RotorVector& tilts);
 
 // Eq. (9)'s rotor torques in the pinned layout, Eq. (F2) [N m], from the thrusts F_i [N], the
 // reaction moments M_i = Km w_i^2 [N m] and the tilts [rad]. Equals tau_B of Eq. (M7).
-Eigen::Vector3d paper_rotor_torque_B(double arm_length, const Eigen::Vector4d& thrusts,
-                                     const Eigen::Vector4d& moments, const Eigen::Vector4d& tilts);
+Eigen::Vector3d paper_rotor_torque_B(double arm_length, const RotorVector& thrusts,
+                                     const RotorVector& moments, const RotorVector& tilts);
 
 // Euler-angle rates from body rates: eta_dot = E(phi, theta)^-1 w_WB_B, Eq. (F4).
 Eigen::Vector3d euler_rates_from_body_rates(const EulerAngles& attitude,

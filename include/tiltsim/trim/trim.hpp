@@ -19,6 +19,7 @@
 #include "tiltsim/core/enum_names.hpp"
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {
@@ -35,8 +36,8 @@ constexpr double kTrimResidualTolerance = 1e-12;
 // thrust is horizontal; the model's domain), rotor speeds >= 0 (w^2 >= 0). A later vehicle key
 // (rotor_speed_limits, tilt_limits_deg) narrows them.
 struct TrimLimits {
-  double tilt_min = -0.5 * kPi;  // [rad] a tilt must be >= tilt_min and > -90 deg
-  double tilt_max = 0.5 * kPi;   // [rad] a tilt must be <= tilt_max and < 90 deg
+  double tilt_min = -kTiltDomain;  // [rad] a tilt must be >= tilt_min and > -90 deg
+  double tilt_max = kTiltDomain;   // [rad] a tilt must be <= tilt_max and < 90 deg
   double speed_min = 0.0;        // [rad/s] w_i >= speed_min (0: only w_i^2 >= 0)
   double speed_max = std::numeric_limits<double>::infinity();  // [rad/s] w_i <= speed_max
 };

@@ -24,10 +24,12 @@
 namespace tiltsim {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
+// The unknowns x = (T_1..T_4, theta_1, theta_2) of pack(): theta_1 is x[kTilt1Unknown].
+constexpr int kTilt1Unknown = kNumRotors;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct TrimUnknowns {
-  Eigen::Vector4d thrusts{0, 0, 0, 0};  // [N] T_i = Kf w_i^2 (may be < 0 while solving)
+  RotorVector thrusts = RotorVector::Zero();  // [N] T_i = Kf w_i^2 (may be < 0 while solving)
   double tilt_1 = 0.0;                  // [rad] theta_1 = -theta_3
   double tilt_2 = 0.0;                  // [rad] theta_2 = -theta_4
 };
