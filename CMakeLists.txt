@@ -67,11 +67,13 @@ add_library(tiltsim_core STATIC
   src/sim/metrics.cpp
   src/sim/scenario.cpp
   src/sim/simulation.cpp
+  src/sim/step_warnings.cpp
   src/sim/time_grid.cpp
   # io/
   src/io/csv_diff.cpp
   src/io/csv_reader.cpp
   src/io/csv_writer.cpp
+  src/io/envelope_csv.cpp
   src/io/document_writer.cpp
   src/io/output_estimate.cpp
   src/io/output_file.cpp

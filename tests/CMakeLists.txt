@@ -32,6 +32,7 @@ add_executable(tiltsim_tests
   unit/sim/test_integrators.cpp
   unit/sim/test_metrics.cpp
   unit/sim/test_simulation.cpp
+  unit/sim/test_step_warnings.cpp
   unit/trim/test_trim.cpp
 )
 # Unit tests see the private headers (src/) and the shared fixtures (support/).

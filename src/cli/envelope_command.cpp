@@ -7,7 +7,7 @@
 
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/io/csv_writer.hpp"
-#include "tiltsim/trim/envelope.hpp"
+#include "tiltsim/io/envelope_csv.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/io/output_file.hpp"

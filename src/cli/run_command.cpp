@@ -17,6 +17,7 @@
 #include "tiltsim/io/run_summary.hpp"
 #include "tiltsim/io/output_estimate.hpp"
 #include "tiltsim/sim/simulation.hpp"
+#include "tiltsim/sim/step_warnings.hpp"
 #include "tiltsim/io/timeseries.hpp"
 #include "tiltsim/core/version.hpp"
 

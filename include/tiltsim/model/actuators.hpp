@@ -18,7 +18,6 @@
 #include <vector>
 
 #include "tiltsim/model/actuator_params.hpp"
-#include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/core/state.hpp"
 
 namespace tiltsim {
@@ -65,12 +64,5 @@ struct ActuatorRates {
 
 ActuatorRates actuator_rates(const ActuatorParams& params, const ActuatorValues& actual,
                              const ActuatorDrive& drive);
-
-// Warnings for a step `dt` [s] too coarse for a time constant with this integrator: forward
-// Euler's discrete lag is unstable past dt > 2 tau and oscillates past dt > tau; it is inaccurate
-// past dt > tau / 5 (its time constant is then more than 10 % short). RK4 is unstable past
-// dt > 2.785 tau and inaccurate past dt > tau. Each message carries the numbers.
-std::vector<std::string> actuator_step_warnings(const ActuatorParams& params, double dt,
-                                                Integrator integrator);
 
 }  // namespace tiltsim

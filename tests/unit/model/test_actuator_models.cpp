@@ -1,4 +1,4 @@
-// Actuator stage (actuators.hpp): limits, lags, slew rate, step-size warnings.
+// Actuator stage (actuators.hpp): limits, lags, slew rate.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -91,25 +91,4 @@ TEST_CASE("slew-rate limit caps the servo rate, with or without a lag", "[actuat
   CHECK(r.tilt_rates[0] == p.max_tilt_rate);                  // 30 deg / 0.03 s > 100 deg/s
   CHECK(r.tilt_rates[1] == Approx(deg_to_rad(0.05) / 0.03));  // below the cap
   CHECK(lag.saturated.tilt_rate);
-}
-
-TEST_CASE("a step too coarse for a time constant is reported with its numbers", "[actuators]") {
-  ActuatorParams p;
-  CHECK(actuator_step_warnings(p, 0.01, Integrator::kEuler).empty());  // ideal: nothing to say
-  p.motor_time_constant = 0.02;
-  CHECK(actuator_step_warnings(p, 0.004, Integrator::kEuler).empty());  // dt = tau / 5
-  const auto inaccurate = actuator_step_warnings(p, 0.005, Integrator::kEuler);
-  REQUIRE(inaccurate.size() == 1);
-  CHECK_THAT(inaccurate[0], Catch::Contains("motor_time_constant = 0.02 s with dt = 0.005 s") &&
-                                Catch::Contains("inaccurate") && Catch::Contains("0.004 s"));
-  // Euler's discrete lag decays by 1 - dt/tau = 0.75 a step: time constant -dt/ln(0.75) = 0.0174 s.
-  CHECK_THAT(inaccurate[0], Catch::Contains("0.0174 s"));
-  const auto unstable = actuator_step_warnings(p, 0.05, Integrator::kEuler);
-  REQUIRE(unstable.size() == 1);
-  CHECK_THAT(unstable[0], Catch::Contains("unstable") && Catch::Contains("0.04 s"));
-  CHECK(actuator_step_warnings(p, 0.005, Integrator::kRk4).empty());  // RK4: fine up to dt = tau
-  p.servo_time_constant = 0.001;
-  const auto both = actuator_step_warnings(p, 0.005, Integrator::kRk4);
-  REQUIRE(both.size() == 1);
-  CHECK_THAT(both[0], Catch::Contains("servo_time_constant") && Catch::Contains("unstable"));
 }
