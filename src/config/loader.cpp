@@ -288,7 +288,7 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
     check_initial_above_ground(initial, s);
   }
   // A start outside sim.abort would stop the run at its first step: it is bad input.
-  if (const auto failure = AbortCheck(s.sim.abort).check(s.initial, 0.0)) {
+  if (const auto failure = divergence(s.initial, 0.0, s.sim.abort)) {
     (m.has("initial") ? m.optional("initial") : root)
         .fail(fmt::format("the initial state is outside sim.abort: {}", describe(*failure)));
   }

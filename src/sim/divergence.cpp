@@ -10,10 +10,15 @@
 
 namespace tiltsim {
 
-AbortCheck::AbortCheck(const AbortLimits& limits)
-    : limits_(limits), cos_max_tilt_(std::cos(deg_to_rad(limits.max_tilt_deg))) {}
+namespace {
 
-std::optional<RunFailure> AbortCheck::check(const State& s, double t) const {
+double cosine_of_max_tilt(const AbortLimits& limits) {
+  return std::cos(deg_to_rad(limits.max_tilt_deg));
+}
+
+// divergence() with the cosine of limits.max_tilt_deg given.
+std::optional<RunFailure> first_offence(const State& s, double t, const AbortLimits& limits,
+                                        double cos_max_tilt) {
   // Every component, in the CSV's order and with its column name (a tilt that is not finite in
   // radians is not finite in degrees either).
   static constexpr const char* kNames[] = {
@@ -43,21 +48,34 @@ std::optional<RunFailure> AbortCheck::check(const State& s, double t) const {
   // quaternion. Compared as cosines (no acos per step); the angle is computed only on failure.
   // max_tilt_deg = 180 gives cos = -1, which no state goes below: the check is off.
   const double cos_tilt = 1.0 - 2.0 * (s.q_WB.x() * s.q_WB.x() + s.q_WB.y() * s.q_WB.y());
-  if (cos_tilt < cos_max_tilt_) {
+  if (cos_tilt < cos_max_tilt) {
     const double tilt_deg = rad_to_deg(std::acos(std::max(-1.0, cos_tilt)));
-    return RunFailure{t, "body_tilt_deg", tilt_deg, "sim.abort.max_tilt_deg", limits_.max_tilt_deg};
+    return RunFailure{t, "body_tilt_deg", tilt_deg, "sim.abort.max_tilt_deg", limits.max_tilt_deg};
   }
   static constexpr const char* kRateNames[] = {"p", "q", "r"};
   for (int i = 0; i < 3; ++i) {
     const double rate = s.w_WB_B[i];  // [rad/s]
-    if (std::abs(rate) > limits_.max_rate) {
-      return RunFailure{t, kRateNames[i], rate, "sim.abort.max_rate", limits_.max_rate};
+    if (std::abs(rate) > limits.max_rate) {
+      return RunFailure{t, kRateNames[i], rate, "sim.abort.max_rate", limits.max_rate};
     }
   }
-  if (s.p_WB.z() < limits_.min_altitude) {
-    return RunFailure{t, "z", s.p_WB.z(), "sim.abort.min_altitude", limits_.min_altitude};
+  if (s.p_WB.z() < limits.min_altitude) {
+    return RunFailure{t, "z", s.p_WB.z(), "sim.abort.min_altitude", limits.min_altitude};
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<RunFailure> divergence(const State& state, double t, const AbortLimits& limits) {
+  return first_offence(state, t, limits, cosine_of_max_tilt(limits));
+}
+
+AbortCheck::AbortCheck(const AbortLimits& limits)
+    : limits_(limits), cos_max_tilt_(cosine_of_max_tilt(limits)) {}
+
+std::optional<RunFailure> AbortCheck::check(const State& state, double t) const {
+  return first_offence(state, t, limits_, cos_max_tilt_);
 }
 
 std::string describe(const RunFailure& f) {

@@ -39,13 +39,18 @@ struct RunFailure {
   double limit = 0.0;     // the limit, in the key's unit
 };
 
+// The one test of a state against the limits: nullopt when `state` (at time `t`) is finite and
+// within `limits`, else the first offence. Variables are named as in the CSV (x..r), plus qx..qw
+// for the quaternion and body_tilt_deg for the tilt from vertical. Pure; the loader uses it to
+// reject an initial state outside sim.abort.
+std::optional<RunFailure> divergence(const State& state, double t, const AbortLimits& limits);
 
+// The same test for every step of a run, with cos(max_tilt_deg) computed once (a step costs no
+// trigonometry): check(state, t) == divergence(state, t, limits), always.
 class AbortCheck {
  public:
   explicit AbortCheck(const AbortLimits& limits);
 
-  // nullopt when `state` (at time `t`) is finite and within the limits. Variables are named as in
-  // the CSV (x..r), plus qx..qw for the quaternion and body_tilt_deg for the tilt from vertical.
   std::optional<RunFailure> check(const State& state, double t) const;
 
  private:

@@ -38,6 +38,35 @@ TEST_CASE("default-constructed abort limits are off: only a non-finite state sto
   CHECK(AbortCheck(AbortLimits{}).check(tumbling, 0.0));
 }
 
+TEST_CASE("divergence() is the per-step check, for any state and limits") {
+  // The pure function the loader uses on the initial state and AbortCheck, which the loop uses,
+  // give the same verdict, field for field.
+  State nan_state;
+  nan_state.w_WB_B.y() = std::numeric_limits<double>::quiet_NaN();
+  State fast;
+  fast.w_WB_B.z() = -60.0;
+  State low;
+  low.p_WB.z() = -0.2;
+  const std::vector<State> states = {State{}, tilted_about_x(79.9), tilted_about_x(80.1),
+                                     tilted_about_x(180.0), nan_state, fast, low};
+  for (const AbortLimits& limits : {scenario_abort_defaults(), AbortLimits{}}) {
+    for (const State& s : states) {
+      const auto pure = divergence(s, 2.5, limits);
+      const auto per_step = AbortCheck(limits).check(s, 2.5);
+      REQUIRE(pure.has_value() == per_step.has_value());
+      if (pure) {
+        CHECK(pure->t == per_step->t);
+        CHECK(pure->variable == per_step->variable);
+        CHECK(pure->limit_key == per_step->limit_key);
+        CHECK(describe(*pure) == describe(*per_step));
+      }
+    }
+  }
+  CHECK(divergence(tilted_about_x(80.1), 0.0, scenario_abort_defaults())->variable ==
+        "body_tilt_deg");
+  CHECK_FALSE(divergence(State{}, 0.0, scenario_abort_defaults()));
+}
+
 TEST_CASE("a level, still state passes the check") {
   CHECK_FALSE(AbortCheck(scenario_abort_defaults()).check(State{}, 0.0));
 }
