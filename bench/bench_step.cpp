@@ -34,14 +34,14 @@ const Variant kIntegrators[] = {
 };
 const Variant kHovers[] = {
     {"theorem", [](Scenario& s) { std::get<ClosedLoop>(s.control).hover = HoverMode::kTheorem; }},
-    // The trim schedule is solved here, once, as the scenario loader does before a run: the
-    // benchmark times the steps, which look the operating point up in it.
+    // The trim schedule is solved here, once, as the scenario loader does before a run: every
+    // simulate() then finds it in the cache (trim_schedule.hpp) and the benchmark times the steps,
+    // which look the operating point up in it.
     {"trim",
      [](Scenario& s) {
        ClosedLoop& loop = std::get<ClosedLoop>(s.control);
        loop.hover = HoverMode::kTrim;
-       loop.trim = std::make_shared<const TrimSchedule>(s.vehicle, loop.reference.attitude(),
-                                                        trim_limits(s.vehicle));
+       shared_trim_schedule(s.vehicle, loop.reference.attitude(), trim_limits(s.vehicle));
      }},
 };
 

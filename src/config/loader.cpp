@@ -229,13 +229,13 @@ Reference read_reference(const YamlValue& value) {
   return Reference(std::move(waypoints), std::move(attitude));
 }
 
-// controller.hover = trim: the trims along the attitude schedule; an attitude without one is bad
-// input, located at its entry of reference.attitude.
-std::shared_ptr<const TrimSchedule> read_trim_schedule(const Vehicle& vehicle,
-                                                       const Reference& reference,
-                                                       const YamlValue& reference_value) {
+// controller.hover = trim: every attitude of the schedule must have a trim; one without is bad
+// input, located at its entry of reference.attitude. The scenario stores no schedule: simulate()
+// gets it from the same cache (trim_schedule.hpp), so a run computes it once.
+void check_trim_schedule(const Vehicle& vehicle, const Reference& reference,
+                         const YamlValue& reference_value) {
   try {
-    return std::make_shared<const TrimSchedule>(vehicle, reference.attitude(), trim_limits(vehicle));
+    shared_trim_schedule(vehicle, reference.attitude(), trim_limits(vehicle));
   } catch (const TrimScheduleError& e) {
     const YAML::Node entries = reference_value.node["attitude"];
     if (!entries.IsSequence()) reference_value.fail(e.what());
@@ -311,7 +311,7 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
     if (m.has("controller")) c.hover = read_controller(m.optional("controller"));
     const YamlValue reference = m.required("reference");
     c.reference = read_reference(reference);
-    if (c.hover == HoverMode::kTrim) c.trim = read_trim_schedule(s.vehicle, c.reference, reference);
+    if (c.hover == HoverMode::kTrim) check_trim_schedule(s.vehicle, c.reference, reference);
     s.control = std::move(c);
   }
   m.finish();

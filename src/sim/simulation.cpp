@@ -41,12 +41,10 @@ RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn&
   const bool wrench_held =
       scenario.sim.model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle);
 
-  // hover: trim — the exact trims along the attitude schedule, computed before the loop.
+  // hover: trim — the exact trims along the attitude schedule, before the loop (trim_schedule.hpp).
   std::shared_ptr<const TrimSchedule> trim;
   if (closed_loop != nullptr && closed_loop->hover == HoverMode::kTrim) {
-    trim = closed_loop->trim ? closed_loop->trim
-                             : std::make_shared<const TrimSchedule>(
-                                   vehicle, closed_loop->reference.attitude(), trim_limits(vehicle));
+    trim = shared_trim_schedule(vehicle, closed_loop->reference.attitude(), trim_limits(vehicle));
   }
   const AbortCheck abort_check(scenario.sim.abort);
 

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
+#include <mutex>
+#include <type_traits>
 
 namespace tiltsim {
 namespace {
@@ -94,6 +97,67 @@ ActuatorValues TrimSchedule::at(double t) const {
   const Node& a = *std::prev(it);
   const Node& b = *it;
   return lerp(a.actuators, b.actuators, (t - a.t) / (b.t - a.t));
+}
+
+namespace {
+
+// Bitwise equality of two values made of doubles only (no padding, no pointer): equal bits mean
+// equal values, and -0 / +0, which trigonometry tells apart, count as different.
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  static_assert(std::is_trivially_destructible_v<T> && sizeof(T) % sizeof(double) == 0,
+                "doubles only");
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+// The cache key compares these structs bitwise: a field that is not a double (or a new double that
+// the count below does not know about) must be looked at here before the count is updated.
+static_assert(sizeof(Vehicle) == 22 * sizeof(double), "Vehicle: doubles only (trim cache key)");
+static_assert(sizeof(AttitudeKey) == 4 * sizeof(double), "AttitudeKey: doubles only");
+static_assert(sizeof(TrimLimits) == 4 * sizeof(double), "TrimLimits: doubles only");
+
+struct CacheEntry {
+  Vehicle vehicle;
+  std::vector<AttitudeKey> keys;
+  TrimLimits limits;
+  double max_spacing = 0.0;  // [rad]
+  std::shared_ptr<const TrimSchedule> schedule;
+
+  bool matches(const Vehicle& v, const std::vector<AttitudeKey>& k, const TrimLimits& l,
+               double spacing) const {
+    return same_bits(vehicle, v) && same_bits(limits, l) && same_bits(max_spacing, spacing) &&
+           keys.size() == k.size() &&
+           std::equal(keys.begin(), keys.end(), k.begin(),
+                      [](const AttitudeKey& a, const AttitudeKey& b) { return same_bits(a, b); });
+  }
+};
+
+std::mutex g_cache_mutex;
+std::vector<CacheEntry> g_cache;  // most recently used first; at most kTrimScheduleCacheSize
+
+}  // namespace
+
+std::shared_ptr<const TrimSchedule> shared_trim_schedule(const Vehicle& vehicle,
+                                                         const std::vector<AttitudeKey>& keys,
+                                                         const TrimLimits& limits,
+                                                         double max_spacing) {
+  {
+    const std::lock_guard<std::mutex> lock(g_cache_mutex);
+    const auto hit = std::find_if(g_cache.begin(), g_cache.end(), [&](const CacheEntry& e) {
+      return e.matches(vehicle, keys, limits, max_spacing);
+    });
+    if (hit != g_cache.end()) {
+      std::rotate(g_cache.begin(), hit, hit + 1);
+      return g_cache.front().schedule;
+    }
+  }
+  // Computed outside the lock (it takes milliseconds per node); two threads asking for the same
+  // new schedule at once both compute it, with the same result.
+  auto schedule = std::make_shared<const TrimSchedule>(vehicle, keys, limits, max_spacing);
+  const std::lock_guard<std::mutex> lock(g_cache_mutex);
+  if (g_cache.size() == kTrimScheduleCacheSize) g_cache.pop_back();
+  g_cache.insert(g_cache.begin(), CacheEntry{vehicle, keys, limits, max_spacing, schedule});
+  return schedule;
 }
 
 }  // namespace tiltsim

@@ -1,8 +1,8 @@
 // A validated scenario: what to simulate, for how long, and how it is driven (closed loop by the
-// paper's controller, or open loop by a schedule of actuator commands).
+// paper's controller, or open loop by a schedule of actuator commands). Data only: nothing in it is
+// computed from other fields, so a program may change any field before simulate().
 #pragma once
 
-#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -17,8 +17,6 @@
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {
-
-class TrimSchedule;  // trim_schedule.hpp
 
 struct SimSettings {
   double dt = 0.001;                        // [s] fixed step
@@ -36,10 +34,7 @@ struct OutputSettings {
 struct ClosedLoop {
   Gains gains;
   HoverMode hover = HoverMode::kTheorem;
-  Reference reference;
-  // hover == kTrim: the trims along reference.attitude(), computed by the loader (which locates
-  // an attitude without a trim at its entry); simulate() computes it when it is null.
-  std::shared_ptr<const TrimSchedule> trim;
+  Reference reference;  // hover == kTrim: simulate() flies the trims along reference.attitude()
 };
 
 // One entry of an open-loop schedule: `command` is held from t until the next entry's t.

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -66,5 +67,19 @@ class TrimSchedule {
   std::vector<Node> nodes_;  // t non-decreasing; one per key at least
   TrimInterpolationError error_;
 };
+
+// TrimSchedule(vehicle, keys, limits), computed once per distinct input: the loader, which
+// validates a scenario by computing its schedule, and simulate(), which flies it, share one
+// computation (each trim costs milliseconds). The cache is keyed on everything the schedule depends
+// on — the whole Vehicle, the attitude keys, the limits and the node spacing — compared bitwise, so
+// a changed vehicle (or schedule) can never be served a stale entry; it holds the last
+// kTrimScheduleCacheSize distinct inputs (least recently used dropped first) and is safe to call
+// from several threads. A schedule that cannot be computed throws TrimScheduleError and is not
+// cached.
+constexpr std::size_t kTrimScheduleCacheSize = 4;
+
+std::shared_ptr<const TrimSchedule> shared_trim_schedule(
+    const Vehicle& vehicle, const std::vector<AttitudeKey>& keys, const TrimLimits& limits,
+    double max_spacing = kTrimScheduleSpacing);
 
 }  // namespace tiltsim

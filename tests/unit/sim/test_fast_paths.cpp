@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -186,14 +187,20 @@ TEST_CASE("simulate() matches the straightforward step loop bit for bit") {
   REQUIRE_FALSE(result.failure);
 
   const ClosedLoop& loop = std::get<ClosedLoop>(scenario.control);
+  // hover: trim: a schedule computed afresh here, not the one simulate() took from its cache.
+  const std::unique_ptr<const TrimSchedule> trim =
+      loop.hover == HoverMode::kTrim
+          ? std::make_unique<const TrimSchedule>(scenario.vehicle, loop.reference.attitude(),
+                                                 trim_limits(scenario.vehicle))
+          : nullptr;
   const TimeGrid grid(scenario.sim.dt, TimeGrid::steps_for(scenario.sim.dt, scenario.sim.duration));
   REQUIRE(sink.samples.size() == static_cast<std::size_t>(grid.steps() + 1));
   State state = scenario.initial;
   long mismatches = 0;
   for (long k = 0; k <= grid.steps(); ++k) {
     const ReferenceSample reference = loop.reference.at(grid.time(k));
-    const ActuatorValues hover = loop.trim ? loop.trim->at(grid.time(k))
-                                           : theorem_hover(scenario.vehicle, reference.attitude);
+    const ActuatorValues hover =
+        trim ? trim->at(grid.time(k)) : theorem_hover(scenario.vehicle, reference.attitude);
     const ActuatorValues applied = apply_actuators(
         paper_controller(scenario.vehicle, loop.gains, reference, hover, state).command);
     const std::size_t i = static_cast<std::size_t>(k);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "test_support.hpp"
 #include "tiltsim/model/allocation.hpp"
 #include "tiltsim/config/loader.hpp"
@@ -347,6 +349,35 @@ TEST_CASE("the same scenario gives bitwise identical samples twice", "[simulatio
         x.applied.rotor_speeds == y.applied.rotor_speeds && x.applied.tilts == y.applied.tilts;
   }
   CHECK(identical);
+}
+
+TEST_CASE("a vehicle changed after loading flies its own trims, as if loaded that way",
+          "[simulation][trim]") {
+  // The loader computed (and validated) the trims of the file's vehicle; the scenario keeps none,
+  // so a program that changes the vehicle gets the trims of the changed one.
+  Scenario changed = shipped_scenario("paper_pitch18_trim");
+  const double mass = 1.05 * changed.vehicle.mass;  // [kg]
+  changed.vehicle.mass = mass;
+  const Scenario loaded = load_scenario(
+      source_path("scenarios/paper_pitch18_trim.yaml"),
+      {Override{"--set vehicle.mass", "vehicle.mass", fmt::format("{}", mass)}});
+  REQUIRE(loaded.vehicle.mass == mass);
+  const Run a = run(changed), b = run(loaded);
+  REQUIRE_FALSE(a.result.failure);
+  REQUIRE(a.samples.size() == b.samples.size());
+  bool identical = true;
+  for (std::size_t i = 0; i < a.samples.size() && identical; ++i) {
+    const RecordedSample &x = a.samples[i], &y = b.samples[i];
+    identical = x.state.p_WB == y.state.p_WB && x.state.v_WB == y.state.v_WB &&
+                x.state.q_WB.coeffs() == y.state.q_WB.coeffs() &&
+                x.state.w_WB_B == y.state.w_WB_B &&
+                x.command.rotor_speeds == y.command.rotor_speeds &&
+                x.command.tilts == y.command.tilts;
+  }
+  CHECK(identical);
+  CHECK(a.result.metrics.final_position_error == b.result.metrics.final_position_error);
+  // 6e-5 m with the trims of the changed vehicle; the loaded vehicle's trims would leave 0.057 m.
+  CHECK(a.result.metrics.final_position_error < 1e-3);
 }
 
 // ---- a failing run -------------------------------------------------------------------------

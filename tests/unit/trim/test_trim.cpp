@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -421,8 +422,40 @@ TEST_CASE("Config: hover: trim, and an attitude entry without a trim is a locate
   const Scenario s = load_scenario(kSourceDir + "/scenarios/paper_pitch18_trim.yaml");
   const ClosedLoop& c = std::get<ClosedLoop>(s.control);
   CHECK(c.hover == HoverMode::kTrim);
-  REQUIRE(c.trim);
-  CHECK(c.trim->node_count() > 100);
+  // The loader stores no schedule; the one it validated is the one a run of this scenario gets.
+  const std::shared_ptr<const TrimSchedule> trim =
+      shared_trim_schedule(s.vehicle, c.reference.attitude(), trim_limits(s.vehicle));
+  REQUIRE(trim);
+  CHECK(trim->node_count() > 100);
+}
+
+TEST_CASE("Trim schedule cache: one computation per distinct input, never a stale one",
+          "[trim]") {
+  const Vehicle v = shipped_vehicle();
+  const std::vector<AttitudeKey> keys = {{0.0, attitude_deg(0.0, 0.0)},
+                                         {1.0, attitude_deg(0.0, 2.0)}};
+  const auto first = shared_trim_schedule(v, keys, trim_limits(v));
+  CHECK(shared_trim_schedule(v, keys, trim_limits(v)) == first);  // computed once
+  // Any changed input is another entry, with the trims of its own input.
+  Vehicle heavier = v;
+  heavier.mass *= 1.05;
+  const auto heavy = shared_trim_schedule(heavier, keys, trim_limits(heavier));
+  CHECK(heavy != first);
+  CHECK(heavy->at(1.0).rotor_speeds == trim_at(heavier, keys[1].attitude).actuators.rotor_speeds);
+  std::vector<AttitudeKey> steeper = keys;
+  steeper[1].attitude.pitch = deg_to_rad(3.0);
+  CHECK(shared_trim_schedule(v, steeper, trim_limits(v)) != first);
+  TrimLimits narrower = trim_limits(v);
+  narrower.tilt_max = deg_to_rad(60.0);
+  CHECK(shared_trim_schedule(v, keys, narrower) != first);
+  // -0 and +0, equal as numbers, are told apart (trigonometry does).
+  std::vector<AttitudeKey> signed_zero = keys;
+  signed_zero[0].attitude.yaw = -0.0;
+  CHECK(shared_trim_schedule(v, signed_zero, trim_limits(v)) != first);
+  // Each result is that of a fresh schedule.
+  const TrimSchedule fresh(v, keys, trim_limits(v));
+  CHECK(first->at(0.5).rotor_speeds == fresh.at(0.5).rotor_speeds);
+  CHECK(first->at(0.5).tilts == fresh.at(0.5).tilts);
 }
 
 namespace {
