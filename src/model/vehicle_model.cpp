@@ -1,6 +1,7 @@
 #include "tiltsim/model/vehicle_model.hpp"
 
 #include "tiltsim/model/allocation.hpp"
+#include "tiltsim/model/ground.hpp"
 #include "tiltsim/model/rigid_body.hpp"
 #include "tiltsim/model/paper_dynamics.hpp"
 #include "tiltsim/model/rotor_gyro.hpp"
@@ -16,6 +17,8 @@ std::optional<DynamicsModel> dynamics_model_from_name(std::string_view name) {
 std::string_view dynamics_model_name(DynamicsModel model) {
   return model == DynamicsModel::kPaper ? "paper" : "rigid_body";
 }
+
+namespace {
 
 StateDot rigid_body_vehicle_derivative(const Vehicle& vehicle, const State& state,
                                        const ActuatorDrive& drive) {
@@ -47,9 +50,29 @@ StateDot paper_vehicle_derivative(const Vehicle& vehicle, const State& state,
   return d;
 }
 
+// True when the rotors' wrench is the same at every point of a step: the actuators are held over
+// it (actuators_held_over_step) and no rotor inertia couples the body rates into the torque. A
+// rigid-body step may then compute rotor_wrench_B once and use rigid_body_derivative(vehicle,
+// state, wrench) at each integrator stage: the same derivative, with zero actuator rates.
 bool rotor_wrench_held_over_step(const Vehicle& vehicle) {
   return actuators_held_over_step(vehicle.actuators) && !(vehicle.actuators.rotor_inertia > 0.0);
 }
+
+// The stages of StepDerivative, one per model (each a direct call of its derivative).
+StateDot rigid_body_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
+                          const Wrench& /*held*/) {
+  return rigid_body_vehicle_derivative(vehicle, state, drive);
+}
+StateDot paper_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
+                     const Wrench& /*held*/) {
+  return paper_vehicle_derivative(vehicle, state, drive);
+}
+StateDot held_wrench_stage(const Vehicle& vehicle, const State& state,
+                           const ActuatorDrive& /*drive*/, const Wrench& held) {
+  return rigid_body_derivative(vehicle, state, held);
+}
+
+}  // namespace
 
 VehicleDerivativeFn vehicle_derivative_for(DynamicsModel model) {
   switch (model) {
@@ -59,6 +82,21 @@ VehicleDerivativeFn vehicle_derivative_for(DynamicsModel model) {
     default:
       return &rigid_body_vehicle_derivative;
   }
+}
+
+StepDerivative::StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool ground)
+    : vehicle_(vehicle),
+      whole_(vehicle_derivative_for(model)),
+      wrench_held_(model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle)),
+      stage_(wrench_held_ ? &held_wrench_stage
+             : model == DynamicsModel::kPaper ? &paper_stage : &rigid_body_stage),
+      ground_(ground) {}
+
+void StepDerivative::ground_contact(const State& start, State& next) const {
+  if (!ground_ || !in_ground_contact(next)) return;
+  // docs/model.md, "Ground": resting or lifting, by the vertical acceleration at rest there.
+  const double a_z = whole_(vehicle_, resting_on_ground(start, next), *drive_).v_dot.z();
+  next = tiltsim::ground_contact(start, next, a_z);
 }
 
 }  // namespace tiltsim

@@ -1,28 +1,20 @@
 #include "tiltsim/sim/simulation.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <fmt/format.h>
 
-#include "tiltsim/sim/divergence.hpp"
-#include "tiltsim/model/actuators.hpp"
-#include "tiltsim/model/allocation.hpp"
-#include "tiltsim/control/paper_controller.hpp"
-#include "tiltsim/model/rigid_body.hpp"
+#include "sim/drivers.hpp"
 #include "tiltsim/core/error.hpp"
-#include "control/feedforward_memo.hpp"
-#include "tiltsim/model/ground.hpp"
-#include "tiltsim/control/operating_point.hpp"
-#include "tiltsim/sim/integrators.hpp"
+#include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/integrators.hpp"
+#include "tiltsim/sim/metrics.hpp"
 #include "tiltsim/sim/time_grid.hpp"
-#include "tiltsim/trim/trim_schedule.hpp"
 
 namespace tiltsim {
+namespace {
 
-RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn& progress) {
-  const Vehicle& vehicle = scenario.vehicle;
+TimeGrid time_grid(const Scenario& scenario) {
   const long steps = TimeGrid::steps_for(scenario.sim.dt, scenario.sim.duration);
   if (steps < 1 || scenario.output.every < 1) {
     // The loader rejects these; a hand-built Scenario must too (the loop would not end).
@@ -30,88 +22,44 @@ RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn&
                                  "output.every {} < 1)",
                                  scenario.sim.duration, scenario.sim.dt, scenario.output.every));
   }
-  const TimeGrid grid(scenario.sim.dt, steps);
-  const ClosedLoop* closed_loop = std::get_if<ClosedLoop>(&scenario.control);
-  const OpenLoop* open_loop = std::get_if<OpenLoop>(&scenario.control);
-  const long every = scenario.output.every;
-  const ActuatorParams& actuators = vehicle.actuators;
-  const VehicleDerivativeFn derivative = vehicle_derivative_for(scenario.sim.model);
-  // Ideal actuators and no rotor inertia: the rotors' wrench is computed once per step for all
-  // the integrator's stages (vehicle_model.hpp), the same bits as the whole derivative at each stage.
-  const bool wrench_held =
-      scenario.sim.model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle);
+  return TimeGrid(scenario.sim.dt, steps);
+}
 
-  // hover: trim — the exact trims along the attitude schedule, before the loop (trim_schedule.hpp).
-  std::shared_ptr<const TrimSchedule> trim;
-  if (closed_loop != nullptr && closed_loop->hover == HoverMode::kTrim) {
-    trim = shared_trim_schedule(vehicle, closed_loop->reference.attitude(), trim_limits(vehicle));
-  }
+// The executive: every stage of a step, in the order of simulation.hpp. `Driver` is a driver of
+// drivers.hpp, chosen once by simulate(), so the loop has no branch on the control mode.
+template <class Driver>
+RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, SampleSink& sink,
+              const ProgressFn& progress) {
+  const ActuatorParams& actuators = scenario.vehicle.actuators;
+  StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground);
   const AbortCheck abort_check(scenario.sim.abort);
-
+  MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(scenario.vehicle), driver.settling());
+  const long every = scenario.output.every;
   RunResult result;
-  MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(vehicle),
-                             closed_loop != nullptr
-                                 ? std::optional<SettlingSpec>(settling_spec(closed_loop->reference))
-                                 : std::nullopt);
   State state = scenario.initial;
-  ReferenceSample reference;
-  TheoremHoverMemo theorem_hover_memo;  // the hover and the feedforward change only with the
-  FeedforwardMemo feedforward_memo;     // reference attitude (feedforward_memo.hpp)
   for (long k = 0;; ++k) {
     const double t = grid.time(k);
-
-    // reference -> hover operating point -> controller (or open-loop schedule)
-    ActuatorValues command;
-    EulerAngles attitude;  // [rad] of state.q_WB, converted once by the controller
-    if (closed_loop != nullptr) {
-      reference = closed_loop->reference.at(t);
-      const ActuatorValues hover =
-          trim ? trim->at(t) : theorem_hover_memo.get(vehicle, reference.attitude);
-      const ControlOutput control =
-          paper_controller(vehicle, closed_loop->gains, reference, hover,
-                           feedforward_memo.get(vehicle, reference, hover), state);
-      command = control.command;
-      attitude = control.attitude;
-    } else {
-      command = open_loop->at(t);
-    }
-    // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
-    const ActuatorDrive drive = actuator_drive(actuators, command, state.actuators, grid.dt());
-    state.actuators = actuators_at_step_start(actuators, state.actuators, drive);
-
     const bool last = k == grid.steps();
-    if (closed_loop != nullptr) {
-      metrics.add(t, state, attitude, command, state.actuators, &reference, !last);
-    } else {
-      metrics.add(t, state, command, state.actuators, nullptr, !last);
-    }
+    // reference -> operating point -> controller (or the open-loop schedule)
+    const DriverOutput out = driver.command(t, state);
+    // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
+    const ActuatorDrive drive = actuator_drive(actuators, out.command, state.actuators, grid.dt());
+    state.actuators = actuators_at_step_start(actuators, state.actuators, drive);
+    // -> output of the sample at t (metrics over every step, a row every output.every)
+    metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
     if (progress && k % kProgressInterval == 0) progress(t, scenario.sim.duration);
     if (k % every == 0 || last) {
-      sink.write({t, &state, &state.actuators, closed_loop != nullptr ? &reference : nullptr, &command});
+      sink.write({t, &state, &state.actuators, out.reference, &out.command});
     }
     result.t_end = t;
     if (last) break;
     metrics.add_saturation(drive.saturated);
-
-    // -> dynamics -> integrator (the drive held over [t, t + dt))
-    State next;
-    if (wrench_held) {
-      const Wrench rotors =
-          rotor_wrench_B(vehicle, state.actuators.rotor_speeds, state.actuators.tilts);
-      next = step(scenario.sim.integrator, state, grid.dt(), [&](const State& s) {
-        return rigid_body_derivative(vehicle, s, rotors);
-      });
-    } else {
-      next = step(scenario.sim.integrator, state, grid.dt(), [&](const State& s) {
-        return derivative(vehicle, s, drive);
-      });
-    }
+    // -> dynamics -> integrator (the drive held over [t, t + dt)) -> ground contact
+    dynamics.begin_step(state, drive);
+    State next = step(scenario.sim.integrator, state, grid.dt(), dynamics);
     settle_actuators(actuators, drive, next.actuators);
-    // -> ground contact, only for a step that ends in the ground (ground.hpp)
-    if (scenario.sim.ground && in_ground_contact(next)) {
-      const double a_z = derivative(vehicle, resting_on_ground(state, next), drive).v_dot.z();
-      next = ground_contact(state, next, a_z);
-    }
+    dynamics.ground_contact(state, next);
+    // -> divergence check
     if (auto failure = abort_check.check(next, grid.time(k + 1))) {
       result.failure = std::move(failure);
       break;
@@ -122,6 +70,16 @@ RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn&
   result.metrics = metrics.finish();
   if (result.failure) result.metrics.settling_time.reset();
   return result;
+}
+
+}  // namespace
+
+RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn& progress) {
+  const TimeGrid grid = time_grid(scenario);
+  if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
+    return run(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), sink, progress);
+  }
+  return run(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink, progress);
 }
 
 }  // namespace tiltsim

@@ -1,12 +1,13 @@
 // The vehicle model of a run: actuator dynamics -> rotor wrench and gyroscopic torques -> the
-// selected equations of motion (sim.model: rigid_body | paper). Chosen once per run as a plain
-// function; the per-rotor work is inline in each.
+// selected equations of motion (sim.model: rigid_body | paper) -> ground contact. Chosen once per
+// run (StepDerivative); the per-rotor work is inline in each model.
 #pragma once
 
 #include <optional>
 #include <string_view>
 
 #include "tiltsim/model/actuators.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
@@ -28,15 +29,54 @@ using VehicleDerivativeFn = StateDot (*)(const Vehicle& vehicle, const State& st
 
 VehicleDerivativeFn vehicle_derivative_for(DynamicsModel model);
 
-// True when the rotors' wrench is the same at every point of a step: the actuators are held over
-// it (actuators_held_over_step) and no rotor inertia couples the body rates into the torque. A
-// rigid-body step may then compute rotor_wrench_B once and use rigid_body_derivative(vehicle,
-// state, wrench) at each integrator stage: the same derivative, with zero actuator rates.
-bool rotor_wrench_held_over_step(const Vehicle& vehicle);
+// What the simulation loop integrates: the vehicle's derivative over one step, with everything
+// that depends on the model (sim.model), the actuators and sim.ground chosen once per run. Per
+// step the loop calls begin_step(), hands the object to the integrator as f(state), then
+// ground_contact():
+//
+//   derivative.begin_step(state, drive);
+//   State next = step(integrator, state, dt, derivative);
+//   derivative.ground_contact(state, next);
+//
+// Rigid body with the rotors' wrench held over the step (ideal actuators without a slew limit and
+// no rotor inertia: no stage moves the rotors or couples the body rates into their torque): the
+// wrench is computed once per step by begin_step() and each stage runs only the rigid body, the
+// same bits as the whole derivative at every stage. Otherwise each stage runs the whole
+// derivative of vehicle_derivative_for(model).
+class StepDerivative {
+ public:
+  StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool ground);
 
-StateDot rigid_body_vehicle_derivative(const Vehicle& vehicle, const State& state,
-                                       const ActuatorDrive& drive);
-StateDot paper_vehicle_derivative(const Vehicle& vehicle, const State& state,
-                                  const ActuatorDrive& drive);
+  // Starts a step from `start` whose actuators follow `drive` (which must outlive the step).
+  void begin_step(const State& start, const ActuatorDrive& drive) {
+    drive_ = &drive;
+    if (wrench_held_) {
+      rotors_ = rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
+    }
+  }
+
+  // The derivative at `state`, a stage of the step begun last.
+  StateDot operator()(const State& state) const {
+    return stage_(vehicle_, state, *drive_, rotors_);
+  }
+
+  // With sim.ground, a step from `start` that ends in the ground (ground.hpp) gets the contact:
+  // `next` is changed in place, using the whole derivative at rest on the ground. Otherwise, and
+  // for a step that ends above the ground, `next` is left as it is.
+  void ground_contact(const State& start, State& next) const;
+
+ private:
+  // The derivative at a stage: the model's whole one, or the rigid body with `held` as the wrench.
+  using StageFn = StateDot (*)(const Vehicle& vehicle, const State& state,
+                               const ActuatorDrive& drive, const Wrench& held);
+
+  const Vehicle& vehicle_;
+  VehicleDerivativeFn whole_;  // the model's whole derivative
+  bool wrench_held_;           // the rigid body with the rotors' wrench held over the step
+  StageFn stage_;              // chosen by the constructor from the model and wrench_held_
+  bool ground_;                // sim.ground
+  const ActuatorDrive* drive_ = nullptr;  // the current step's
+  Wrench rotors_;                         // the current step's, when wrench_held_
+};
 
 }  // namespace tiltsim

@@ -1,6 +1,11 @@
-// The simulation loop. Each step runs, in this fixed order: reference -> hover operating point ->
-// controller (or open-loop schedule) -> actuators -> dynamics -> integrator. All wiring between
-// the stages is in simulate(); the stages themselves are pure functions.
+// The simulation loop, a fixed-order executive. What varies between runs is chosen once, before
+// the first step: the driver (closed loop by the paper's controller, or open loop by a schedule;
+// src/sim/drivers.hpp) and the vehicle model's step derivative (StepDerivative,
+// vehicle_model.hpp). Each step from t then runs, in this order:
+//   reference -> operating point -> controller (or the open-loop schedule) -> actuators ->
+//   output of the sample at t (the state, and the command and actual values acting over
+//   [t, t + dt)) -> dynamics -> integrator -> ground contact -> divergence check.
+// All wiring between the stages is in simulate(); the stages themselves are pure functions.
 #pragma once
 
 #include <functional>
