@@ -41,13 +41,6 @@ MetricsAccumulator::MetricsAccumulator(double dt, RotorSpeedLimits limits,
   if (settling) m_.settling = *settling;
 }
 
-void MetricsAccumulator::add(double t, const State& state, const ActuatorValues& command,
-                             const ActuatorValues& applied, const ReferenceSample* reference,
-                             bool held) {
-  add(t, state, reference != nullptr ? euler_from_quaternion(state.q_WB) : EulerAngles{}, command,
-      applied, reference, held);
-}
-
 void MetricsAccumulator::add(double t, const State& state, const EulerAngles& attitude,
                              const ActuatorValues& command, const ActuatorValues& applied,
                              const ReferenceSample* reference, bool held) {

@@ -65,12 +65,10 @@ class MetricsAccumulator {
   // `settling` for closed loop; `dt` [s] is the step over which each applied value is held.
   MetricsAccumulator(double dt, RotorSpeedLimits limits, std::optional<SettlingSpec> settling);
 
-  // The state at `t`, the actuator command and the values applied over [t, t + dt) (`held` false
-  // for the last state, whose actuators act over no step). `reference` is null in open loop.
-  void add(double t, const State& state, const ActuatorValues& command,
-           const ActuatorValues& applied, const ReferenceSample* reference, bool held);
-  // The same, given `attitude` = euler_from_quaternion(state.q_WB) (the controller's, so the
-  // loop converts the attitude once per step).
+  // The state at `t` with `attitude` = euler_from_quaternion(state.q_WB) (the controller's, so
+  // the loop converts the attitude once per step; unused in open loop), the actuator command and
+  // the values applied over [t, t + dt) (`held` false for the last state, whose actuators act over
+  // no step). `reference` is null in open loop.
   void add(double t, const State& state, const EulerAngles& attitude,
            const ActuatorValues& command, const ActuatorValues& applied,
            const ReferenceSample* reference, bool held);

@@ -27,6 +27,15 @@ ActuatorValues speeds(double w1, double w2, double w3, double w4) {
   return u;
 }
 
+// MetricsAccumulator::add with the attitude converted from the state, as simulate() passes the
+// controller's (the open loop passes none, as it has no reference).
+void add(MetricsAccumulator& m, double t, const State& state, const ActuatorValues& command,
+         const ActuatorValues& applied, const ReferenceSample* reference, bool held) {
+  m.add(t, state,
+        reference != nullptr ? tiltsim::euler_from_quaternion(state.q_WB) : tiltsim::EulerAngles{},
+        command, applied, reference, held);
+}
+
 class NullSink : public tiltsim::SampleSink {
  public:
   void write(const tiltsim::Sample&) override {}
@@ -64,9 +73,9 @@ TEST_CASE("position errors: final, RMS and max with its time, over every sample"
   MetricsAccumulator m(0.5, {}, SettlingSpec{0.0, 0.0, 0.01});
   const ReferenceSample ref;  // r_T = 0, level
   const ActuatorValues u = speeds(1, 1, 1, 1);
-  m.add(0.0, at(3, 4, 0), u, u, &ref, true);   // |e| = 5
-  m.add(0.5, at(0, 0, 12), u, u, &ref, true);  // 12
-  m.add(1.0, at(0, 0, 0), u, u, &ref, false);  // 0
+  add(m, 0.0, at(3, 4, 0), u, u, &ref, true);   // |e| = 5
+  add(m, 0.5, at(0, 0, 12), u, u, &ref, true);  // 12
+  add(m, 1.0, at(0, 0, 0), u, u, &ref, false);  // 0
   const tiltsim::RunMetrics r = m.finish();
   CHECK(r.samples == 3);
   CHECK(r.final_position_error == 0.0);
@@ -81,7 +90,7 @@ TEST_CASE("attitude errors per axis are wrapped before the absolute value") {
   ref.attitude = {0.0, 0.1, tiltsim::deg_to_rad(179.0)};
   State s;
   s.q_WB = tiltsim::quaternion_from_euler({0.02, 0.05, tiltsim::deg_to_rad(-179.0)});
-  m.add(0.0, s, speeds(1, 1, 1, 1), speeds(1, 1, 1, 1), &ref, true);
+  add(m, 0.0, s, speeds(1, 1, 1, 1), speeds(1, 1, 1, 1), &ref, true);
   const tiltsim::RunMetrics r = m.finish();
   // 1e-12 rad: the round trip through the quaternion (a few ulps of each angle).
   CHECK(r.max_attitude_error.roll == Approx(0.02).margin(1e-12));
@@ -96,7 +105,7 @@ TEST_CASE("the attitude errors use the attitude the caller passes (the controlle
   // Given the state's own attitude, the same figures as converting it.
   MetricsAccumulator converted(0.1, {}, SettlingSpec{});
   MetricsAccumulator given(0.1, {}, SettlingSpec{});
-  converted.add(0.0, s, speeds(1, 1, 1, 1), speeds(1, 1, 1, 1), &ref, true);
+  add(converted, 0.0, s, speeds(1, 1, 1, 1), speeds(1, 1, 1, 1), &ref, true);
   given.add(0.0, s, tiltsim::euler_from_quaternion(s.q_WB), speeds(1, 1, 1, 1), speeds(1, 1, 1, 1),
             &ref, true);
   CHECK(given.finish().max_attitude_error.yaw == converted.finish().max_attitude_error.yaw);
@@ -114,29 +123,29 @@ TEST_CASE("settling time: from t_start until the error stays inside the band for
   const double errors[] = {0.5, 0.02, 0.005, 0.02, 0.009, 0.001, 0.0};  // t = 0 .. 3 by 0.5
   MetricsAccumulator m(0.5, {}, spec);
   const ActuatorValues u = speeds(1, 1, 1, 1);
-  for (int k = 0; k < 7; ++k) m.add(0.5 * k, at(errors[k], 0, 0), u, u, &ref, k < 6);
+  for (int k = 0; k < 7; ++k) add(m, 0.5 * k, at(errors[k], 0, 0), u, u, &ref, k < 6);
   // Inside at 1.0, out at 1.5, inside from 2.0 on: settled 1.0 s after t_start.
   CHECK(m.finish().settling_time == 1.0);
 
   MetricsAccumulator never(0.5, {}, spec);
-  never.add(0.0, at(0, 0, 0), u, u, &ref, true);
-  never.add(1.0, at(0.02, 0, 0), u, u, &ref, false);  // outside at the end
+  add(never, 0.0, at(0, 0, 0), u, u, &ref, true);
+  add(never, 1.0, at(0.02, 0, 0), u, u, &ref, false);  // outside at the end
   CHECK_FALSE(never.finish().settling_time.has_value());
 
   MetricsAccumulator early(0.5, {}, SettlingSpec{5.0, 0.0, 0.01});  // run ends before t_start
-  early.add(0.0, at(0, 0, 0), u, u, &ref, false);
+  add(early, 0.0, at(0, 0, 0), u, u, &ref, false);
   CHECK_FALSE(early.finish().settling_time.has_value());
 }
 
 TEST_CASE("rotor speeds: the maximum applied, and the time with any rotor's command clamped") {
   MetricsAccumulator m(0.001, tiltsim::RotorSpeedLimits{0.0, 700.0}, std::nullopt);
   // command, then applied (clamped into [0, 700] as the actuators would)
-  m.add(0.000, State{}, speeds(600, -5, 600, 0), speeds(600, 0, 600, 0), nullptr, true);  // counts
-  m.add(0.001, State{}, speeds(650, 0, 690, 610), speeds(650, 0, 690, 610), nullptr,
+  add(m, 0.000, State{}, speeds(600, -5, 600, 0), speeds(600, 0, 600, 0), nullptr, true);  // counts
+  add(m, 0.001, State{}, speeds(650, 0, 690, 610), speeds(650, 0, 690, 610), nullptr,
         true);  // on the bound, not beyond
-  m.add(0.002, State{}, speeds(750, 620, 690, 610), speeds(700, 620, 690, 610), nullptr,
+  add(m, 0.002, State{}, speeds(750, 620, 690, 610), speeds(700, 620, 690, 610), nullptr,
         true);  // counts
-  m.add(0.003, State{}, speeds(-1, 0, 0, 0), speeds(0, 0, 0, 0), nullptr,
+  add(m, 0.003, State{}, speeds(-1, 0, 0, 0), speeds(0, 0, 0, 0), nullptr,
         false);  // acts over no step
   const tiltsim::RunMetrics r = m.finish();
   CHECK(r.max_rotor_speed == 700.0);
