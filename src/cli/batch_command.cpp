@@ -92,14 +92,10 @@ std::vector<Job> read_jobs(const std::string& path, bool quiet) {
   return jobs;
 }
 
-// Runs one job as `tiltsim run` would; reports a non-zero exit with the job's line.
+// Runs one job as `tiltsim run` would (run_command reports its own errors, as in main); reports a
+// non-zero exit with the job's line.
 ExitCode run_job(const std::string& jobs_path, const Job& job) {
-  ExitCode code = ExitCode::kInternalError;
-  try {
-    code = run_command(job.options);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tiltsim: internal error: %s\n", e.what());
-  }
+  const ExitCode code = run_command(job.options);
   if (code != ExitCode::kOk) {
     std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line,
                  exit_status(code));
@@ -233,13 +229,8 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
 }
 
 ExitCode batch_command(const BatchOptions& options) {
-  std::vector<Job> jobs;
-  try {
-    jobs = read_jobs(options.jobs_path, options.quiet);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
-    return ExitCode::kBadInput;
-  }
+  // A malformed jobs file throws InputError: reported by main (exit 2), before any job runs.
+  const std::vector<Job> jobs = read_jobs(options.jobs_path, options.quiet);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int asked = options.workers > 0 ? options.workers : static_cast<int>(cores);
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked),

@@ -98,6 +98,13 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// The scratch directory of this test process (a TempDir made on first use, removed at exit): the
+// place for a test's files, so that no test writes to a fixed name in a shared directory.
+inline const std::filesystem::path& scratch_root() {
+  static const TempDir dir;
+  return dir.path();
+}
+
 inline std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;

@@ -15,7 +15,8 @@ namespace tiltsim {
 
 // Defaults: the paper's manoeuvres stay within 25 deg of tilt and a few rad/s; 80 deg is close to
 // losing all lift, 50 rad/s (about 8 rev/s) is a tumble, and 0.1 m below the start plane of a
-// take-off from z = 0 means the vehicle has hit the ground (there is no ground model by default).
+// take-off from z = 0 means the vehicle has gone through the ground: with sim.ground on (the
+// default, model/ground.hpp) z never goes below 0, so min_altitude acts when the ground is off.
 // A limit no state can reach switches it off (e.g. max_tilt_deg: 180).
 // Default-constructed, every limit is off (only a non-finite state stops the run): a Scenario built
 // in code gets no limit it did not ask for. A scenario file starts from scenario_abort_defaults().

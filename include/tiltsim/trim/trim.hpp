@@ -33,8 +33,8 @@ namespace tiltsim {
 constexpr double kTrimResidualTolerance = 1e-12;
 
 // Limits the trim must respect. Defaults: tilts strictly inside (-90, 90) deg (at 90 deg the
-// thrust is horizontal; the model's domain), rotor speeds >= 0 (w^2 >= 0). A later vehicle key
-// (rotor_speed_limits, tilt_limits_deg) narrows them.
+// thrust is horizontal; the model's domain), rotor speeds >= 0 (w^2 >= 0). The vehicle's
+// rotor_speed_limits and tilt_limits_deg narrow them (trim_limits()).
 struct TrimLimits {
   double tilt_min = -kTiltDomain;  // [rad] a tilt must be >= tilt_min and > -90 deg
   double tilt_max = kTiltDomain;   // [rad] a tilt must be <= tilt_max and < 90 deg

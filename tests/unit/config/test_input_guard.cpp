@@ -10,6 +10,7 @@
 
 #include "tiltsim/core/error.hpp"
 #include "config/input_guard.hpp"
+#include "test_support.hpp"
 
 using namespace tiltsim;
 
@@ -38,7 +39,7 @@ std::string read_message(const std::string& path) {
 struct ScratchDir {
   std::filesystem::path path;
   ScratchDir() {
-    path = std::filesystem::temp_directory_path() /
+    path = tiltsim::test::scratch_root() /
            ("tiltsim_guard_" + std::to_string(static_cast<long>(::getpid())));
     std::filesystem::create_directories(path);
   }

@@ -129,7 +129,8 @@ TEST_CASE("junk after the document is refused, and does not hang the parser") {
 
 TEST_CASE("a map with 100000 keys is checked for duplicates in linear time") {
   // A quadratic duplicate search would take minutes here; the hash set takes milliseconds. The
-  // test fails by the suite's CTest timeout if the check ever becomes quadratic again.
+  // test fails by its own CTest TIMEOUT (tests/CMakeLists.txt) if the check ever becomes
+  // quadratic again.
   std::string text = "sim: {dt: 0.001, duration: 1.0}\n";
   for (int i = 0; i < 100000; ++i) text += "k" + std::to_string(i) + ": 1\n";
   text += "k7: 2\n";

@@ -8,6 +8,7 @@
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
+#include "test_support.hpp"
 
 using namespace tiltsim;
 
@@ -23,7 +24,7 @@ const char* const kVehicle =
 std::string write_scenario(const std::string& name, const std::string& vehicle_extra,
                            const std::string& sim_extra, const std::string& initial = "") {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "tiltsim_config_model_test";
+      tiltsim::test::scratch_root() / "tiltsim_config_model_test";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream out(path);

@@ -10,6 +10,7 @@
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/config/overrides.hpp"
 #include "config/scenario_document.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ std::string error_of(F&& f) {
 struct TempFile {
   std::string path;
   explicit TempFile(const std::string& name, const std::string& text)
-      : path((std::filesystem::temp_directory_path() / name).string()) {
+      : path((tiltsim::test::scratch_root() / name).string()) {
     std::ofstream(path) << text;
   }
   ~TempFile() { std::remove(path.c_str()); }

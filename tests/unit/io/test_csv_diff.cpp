@@ -10,13 +10,14 @@
 #include "tiltsim/io/csv_diff.hpp"
 #include "tiltsim/io/csv_reader.hpp"
 #include "tiltsim/core/error.hpp"
+#include "test_support.hpp"
 
 namespace {
 
 struct TempCsv {
   std::string path;
   TempCsv(const std::string& name, const std::string& text)
-      : path((std::filesystem::temp_directory_path() / ("tiltsim_test_" + name)).string()) {
+      : path((tiltsim::test::scratch_root() / ("tiltsim_test_" + name)).string()) {
     std::ofstream(path, std::ios::binary) << text;
   }
   ~TempCsv() { std::remove(path.c_str()); }

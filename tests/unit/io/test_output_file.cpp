@@ -10,6 +10,7 @@
 
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/io/output_file.hpp"
+#include "test_support.hpp"
 
 using namespace tiltsim;
 namespace fs = std::filesystem;
@@ -19,7 +20,7 @@ namespace {
 struct ScratchDir {
   fs::path path;
   ScratchDir() {
-    path = fs::temp_directory_path() /
+    path = tiltsim::test::scratch_root() /
            ("tiltsim_out_" + std::to_string(static_cast<long>(::getpid())));
     fs::create_directories(path);
   }

@@ -18,6 +18,7 @@
 #include "tiltsim/trim/trim.hpp"
 #include "tiltsim/trim/trim_equations.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
+#include "test_support.hpp"
 
 using namespace tiltsim;
 
@@ -393,7 +394,7 @@ TEST_CASE("Trim schedule: an attitude without a trim is reported at its entry", 
 TEST_CASE("Config: hover: trim, and an attitude entry without a trim is a located error",
           "[trim][config]") {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "tiltsim_test_trim_config";
+      tiltsim::test::scratch_root() / "tiltsim_test_trim_config";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "bad_trim.yaml").string();
   {
