@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "tiltsim/core/state.hpp"
 #include "tiltsim/sim/scenario.hpp"
 #include "tiltsim/sim/simulation.hpp"
-#include "tiltsim/core/state.hpp"
 
 namespace tiltsim::bench {
 

@@ -3,12 +3,12 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixtures.hpp"
+#include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/control/paper_controller.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/allocation.hpp"
-#include "tiltsim/control/paper_controller.hpp"
 #include "tiltsim/model/rigid_body.hpp"
-#include "tiltsim/core/frames.hpp"
-#include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/sim/integrators.hpp"
 
 namespace tiltsim::bench {
@@ -111,8 +111,7 @@ void BM_DynamicsStep(benchmark::State& st, Integrator integrator) {
   const ActuatorValues applied = apply_actuators(point.applied);
   for (auto _ : st) {
     benchmark::DoNotOptimize(state);
-    const Wrench rotors =
-        rotor_wrench_B(scenario.vehicle, applied.rotor_speeds, applied.tilts);
+    const Wrench rotors = rotor_wrench_B(scenario.vehicle, applied.rotor_speeds, applied.tilts);
     State next = step(integrator, state, scenario.sim.dt, [&](const State& s) {
       return rigid_body_derivative(scenario.vehicle, s, rotors);
     });
@@ -138,9 +137,8 @@ void BM_MinimalStep(benchmark::State& st, Integrator integrator) {
     const ActuatorValues applied =
         apply_actuators(paper_controller(vehicle, gains, reference, hover, ff, state).command);
     const Wrench rotors = rotor_wrench_B(vehicle, applied.rotor_speeds, applied.tilts);
-    state = step(integrator, state, scenario.sim.dt, [&](const State& s) {
-      return rigid_body_derivative(vehicle, s, rotors);
-    });
+    state = step(integrator, state, scenario.sim.dt,
+                 [&](const State& s) { return rigid_body_derivative(vehicle, s, rotors); });
     benchmark::DoNotOptimize(state);
   }
 }

@@ -53,9 +53,9 @@ void run_mission(benchmark::State& st, const Scenario& scenario) {
     benchmark::DoNotOptimize(result);
   }
   st.SetItemsProcessed(st.iterations() * steps);
-  st.counters["per_step"] = benchmark::Counter(
-      static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
-                                      benchmark::Counter::kInvert);
+  st.counters["per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 
 }  // namespace

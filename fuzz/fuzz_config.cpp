@@ -9,13 +9,13 @@
 #include <string>
 #include <string_view>
 
-#include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/config/loader.hpp"
-#include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/output_estimate.hpp"
-#include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/io/timeseries.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/simulation.hpp"
 
 namespace {
 

@@ -1,6 +1,7 @@
 #include "batch_command.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,10 +19,8 @@
 #include <thread>
 #include <vector>
 
-#include <fmt/format.h>
-
-#include "run_command.hpp"
 #include "run_arguments.hpp"
+#include "run_command.hpp"
 #include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
@@ -75,8 +74,9 @@ std::vector<Job> read_jobs(const std::string& path, bool quiet) {
       throw InputError(fmt::format("{}:{}:1: {}", path, line, e.what()));
     }
     if (job.options.output_path == "-") {
-      throw InputError(fmt::format(
-          "{}:{}:1: --output: a batch job cannot write its CSV to stdout (give a file)", path, line));
+      throw InputError(
+          fmt::format("{}:{}:1: --output: a batch job cannot write its CSV to stdout (give a file)",
+                      path, line));
     }
     job.output = job.options.output_path.empty()
                      ? std::filesystem::path(job.options.scenario_path).stem().string() + ".csv"
@@ -152,7 +152,7 @@ ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobR
 // (an anonymous shared mapping: the workers are forked, not exec'd, and the program has no
 // threads). A job whose worker died keeps kInternalError.
 std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
-                                int workers, const JobRecords& records) {
+                                     int workers, const JobRecords& records) {
   const std::size_t n = jobs.size();
   std::vector<ExitCode> codes(n, ExitCode::kInternalError);
   // Here, one job after another: one worker, or no shared memory or no fork to be had.
@@ -166,7 +166,8 @@ std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::ve
   struct Shared {
     std::atomic<long> next{0};
   };
-  static_assert(std::atomic<long>::is_always_lock_free, "a lock-free counter works across processes");
+  static_assert(std::atomic<long>::is_always_lock_free,
+                "a lock-free counter works across processes");
   const std::size_t bytes = sizeof(Shared) + n * sizeof(ExitCode);
   void* memory = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (memory == MAP_FAILED) {
@@ -174,8 +175,7 @@ std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::ve
     return codes;
   }
   Shared* shared = new (memory) Shared;
-  ExitCode* shared_codes =
-      reinterpret_cast<ExitCode*>(static_cast<char*>(memory) + sizeof(Shared));
+  ExitCode* shared_codes = reinterpret_cast<ExitCode*>(static_cast<char*>(memory) + sizeof(Shared));
   std::fill(shared_codes, shared_codes + n, ExitCode::kInternalError);
   std::fflush(nullptr);  // nothing buffered is copied into the workers
   std::vector<pid_t> pids;
@@ -213,8 +213,7 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
       "Run many scenarios from one process: each line of JOBS holds the arguments of one "
       "`tiltsim run` ('#' comments, blank lines skipped)");
   cmd->add_option("JOBS", options.jobs_path, "Jobs file, one run per line")->required();
-  cmd->add_option("-j,--jobs", options.workers,
-                  "Worker processes (default: the number of cores)")
+  cmd->add_option("-j,--jobs", options.workers, "Worker processes (default: the number of cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("-q,--quiet", options.quiet,
                 "As -q on every job (no summary lines), and no batch summary line");
@@ -233,8 +232,8 @@ ExitCode batch_command(const BatchOptions& options) {
   const std::vector<Job> jobs = read_jobs(options.jobs_path, options.quiet);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int asked = options.workers > 0 ? options.workers : static_cast<int>(cores);
-  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(asked),
-                                                            std::max<std::size_t>(jobs.size(), 1)));
+  const int workers = static_cast<int>(std::min<std::size_t>(
+      static_cast<std::size_t>(asked), std::max<std::size_t>(jobs.size(), 1)));
   JobRecords records;
   records.logs = options.logs;
   if (!options.status_path.empty()) {
@@ -252,15 +251,19 @@ ExitCode batch_command(const BatchOptions& options) {
   ExitCode exit_code = ExitCode::kOk;
   for (const ExitCode code : codes) {
     exit_code = std::max(exit_code, code);
-    if (code == ExitCode::kOk) ++ok;
-    else if (code == ExitCode::kFailure) ++failed;
-    else if (code == ExitCode::kBadInput) ++bad;
-    else ++internal;
+    if (code == ExitCode::kOk)
+      ++ok;
+    else if (code == ExitCode::kFailure)
+      ++failed;
+    else if (code == ExitCode::kBadInput)
+      ++bad;
+    else
+      ++internal;
   }
   if (!options.quiet) {
-    std::string line = fmt::format("tiltsim: batch: {} runs from {} on {} worker{}: {} ok",
-                                   jobs.size(), options.jobs_path, workers, workers == 1 ? "" : "s",
-                                   ok);
+    std::string line =
+        fmt::format("tiltsim: batch: {} runs from {} on {} worker{}: {} ok", jobs.size(),
+                    options.jobs_path, workers, workers == 1 ? "" : "s", ok);
     if (failed > 0) line += fmt::format(", {} failed (exit 1)", failed);
     if (bad > 0) line += fmt::format(", {} bad input (exit 2)", bad);
     if (internal > 0) line += fmt::format(", {} internal error or not finished (exit 3)", internal);

@@ -9,9 +9,8 @@
 // nothing run when a line of the jobs file is malformed.
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "exit_code.hpp"
 
@@ -19,8 +18,8 @@ namespace tiltsim::cli {
 
 struct BatchOptions {
   std::string jobs_path;
-  int workers = 0;     // -j: 0 = the number of cores
-  bool quiet = false;  // -q: as -q on every job, and no batch summary line
+  int workers = 0;          // -j: 0 = the number of cores
+  bool quiet = false;       // -q: as -q on every job, and no batch summary line
   std::string status_path;  // --status: one line "LINE EXIT OUTPUT" per finished job ("": none)
   bool logs = false;        // --logs: each job's stderr to its output path, .csv -> .log
 };

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "tiltsim/core/error.hpp"
 #include "tiltsim/io/csv_diff.hpp"
 #include "tiltsim/io/csv_reader.hpp"
-#include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
 namespace {
@@ -81,10 +81,10 @@ void print_report(const DiffOptions& o, const CsvDiff& d) {
 }  // namespace
 
 CLI::App* add_diff_subcommand(CLI::App& app, DiffOptions& options) {
-  CLI::App* cmd = app.add_subcommand(
-      "diff",
-      "Compare two CSV time series row by row (matched by t): exit 0 within tolerance, 1 outside it "
-      "(or NaN/inf, different columns or t's), 2 unreadable input");
+  CLI::App* cmd = app.add_subcommand("diff",
+                                     "Compare two CSV time series row by row (matched by t): exit "
+                                     "0 within tolerance, 1 outside it "
+                                     "(or NaN/inf, different columns or t's), 2 unreadable input");
   cmd->add_option("a", options.path_a, "First CSV (A)")->required();
   cmd->add_option("b", options.path_b, "Second CSV (B)")->required();
   cmd->add_option("--rtol", options.rtol, "Relative tolerance (default 0)");

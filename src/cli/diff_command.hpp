@@ -2,10 +2,9 @@
 // and prints a check-case style report on stdout.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "exit_code.hpp"
 

@@ -6,10 +6,10 @@
 #include <cstdio>
 
 #include "tiltsim/config/loader.hpp"
-#include "tiltsim/io/csv_writer.hpp"
-#include "tiltsim/io/envelope_csv.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/io/envelope_csv.hpp"
 #include "tiltsim/io/output_file.hpp"
 
 namespace tiltsim::cli {

@@ -2,9 +2,8 @@
 // (envelope.hpp), as CSV.
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "exit_code.hpp"
 

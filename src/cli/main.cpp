@@ -1,10 +1,9 @@
 // tiltsim: command-line batch simulator of the single-axis tilting-rotor quadcopter.
 // Builds the command line (each command registers its own subcommand), parses it, runs the chosen
 // command and returns its exit code (exit_code.hpp); what a command throws is reported here.
+#include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "batch_command.hpp"
 #include "diff_command.hpp"

@@ -14,8 +14,8 @@ void add_run_options(CLI::App& app, RunArguments& args) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)  // one KEY=VALUE per --set, so a positional may follow
       ->take_all();
-  args.integrator_option = app.add_option("--integrator", args.integrator,
-                                          "Same as --set sim.integrator=euler|rk4");
+  args.integrator_option =
+      app.add_option("--integrator", args.integrator, "Same as --set sim.integrator=euler|rk4");
   args.dt_option = app.add_option("--dt", args.dt, "Same as --set sim.dt=S [s]");
   app.add_option("--summary", run.summary_path,
                  "Write the run's summary record (format from the extension: .yaml, .json, .csv)");

@@ -2,10 +2,9 @@
 // each line of a `tiltsim batch` jobs file, so both accept exactly the same arguments.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "run_command.hpp"
 

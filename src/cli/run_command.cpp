@@ -1,25 +1,25 @@
 #include "run_command.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
-
-#include <fmt/format.h>
 
 #include "progress.hpp"
 #include "run_arguments.hpp"
 #include "signal_cleanup.hpp"
-#include "tiltsim/model/actuators.hpp"
-#include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/config/loader.hpp"
-#include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/version.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/io/output_estimate.hpp"
 #include "tiltsim/io/output_file.hpp"
 #include "tiltsim/io/run_summary.hpp"
-#include "tiltsim/io/output_estimate.hpp"
+#include "tiltsim/io/timeseries.hpp"
+#include "tiltsim/model/actuators.hpp"
+#include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/sim/step_warnings.hpp"
-#include "tiltsim/io/timeseries.hpp"
-#include "tiltsim/core/version.hpp"
 
 namespace tiltsim::cli {
 namespace {
@@ -91,13 +91,14 @@ ExitCode run(const RunOptions& options) {
            scenario.vehicle.actuators, scenario.sim.dt, scenario.sim.integrator)) {
     std::fprintf(stderr, "tiltsim: warning: %s\n", warning.c_str());
   }
-  const std::string out = options.output_path.empty() ? scenario.name + ".csv" : options.output_path;
+  const std::string out =
+      options.output_path.empty() ? scenario.name + ".csv" : options.output_path;
   warn_if_large(scenario, out);
   SignalCleanup cleanup;  // declared first, so disarmed only after `file` removed its temporary
   if (!options.dump_config_path.empty()) {
-    write_file(options.dump_config_path, effective_config_yaml(options.scenario_path,
-                                                              options.overrides,
-                                                              dump_header(options)));
+    write_file(
+        options.dump_config_path,
+        effective_config_yaml(options.scenario_path, options.overrides, dump_header(options)));
   }
   OutputFile file(out);
   cleanup.arm(file.temp_path());
@@ -107,17 +108,17 @@ ExitCode run(const RunOptions& options) {
                         actuator_model_active(scenario.vehicle.actuators));
     ProgressLine progress("tiltsim: " + scenario.name, options.progress && !options.quiet);
     const auto start = std::chrono::steady_clock::now();
-    const RunResult result = simulate(scenario, sink, [&progress](double t, double duration) {
-      progress.update(t, duration);
-    });
+    const RunResult result = simulate(
+        scenario, sink, [&progress](double t, double duration) { progress.update(t, duration); });
     const double wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.clear();
     writer.flush();
     file.commit();
     if (summary_format) {
-      write_file(options.summary_path,
-                 format_run_summary(run_summary_fields(scenario, result, wall_time), *summary_format));
+      write_file(
+          options.summary_path,
+          format_run_summary(run_summary_fields(scenario, result, wall_time), *summary_format));
     }
     if (!options.quiet) print_summary(scenario, result, out);
     if (result.failure) {

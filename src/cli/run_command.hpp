@@ -2,10 +2,9 @@
 // summary record (--summary) and its effective configuration (--dump-config).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "exit_code.hpp"
 #include "tiltsim/config/overrides.hpp"

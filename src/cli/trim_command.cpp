@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "tiltsim/config/loader.hpp"
-#include "tiltsim/core/error.hpp"
 #include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/core/error.hpp"
 #include "tiltsim/io/document_writer.hpp"
 #include "tiltsim/trim/trim.hpp"
 
@@ -56,8 +56,7 @@ DocumentValue theorem_report(const Vehicle& vehicle, const Trim& trim) {
   // Theorem 1 covers pure roll, Theorem 2 pure pitch (and both level hover).
   if (a.roll != 0.0 && a.pitch != 0.0) return DocumentValue::null();
   const Trim theorem = evaluate_trim(vehicle, a, theorem_hover(vehicle, a));
-  const RotorVector speed_difference =
-      trim.actuators.rotor_speeds - theorem.actuators.rotor_speeds;
+  const RotorVector speed_difference = trim.actuators.rotor_speeds - theorem.actuators.rotor_speeds;
   const RotorVector tilt_difference = trim.actuators.tilts - theorem.actuators.tilts;
   Document difference;
   difference.push_back({"rotor_speeds", DocumentValue::of(values(speed_difference)), "rad/s"});

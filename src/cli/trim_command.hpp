@@ -2,9 +2,8 @@
 // (trim.hpp), reported as YAML, JSON or text on stdout.
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "exit_code.hpp"
 

@@ -2,10 +2,9 @@
 // would.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "exit_code.hpp"
 

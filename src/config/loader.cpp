@@ -1,21 +1,21 @@
 #include "tiltsim/config/loader.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <functional>
 
-#include <fmt/format.h>
-
 #include "config/checks.hpp"
 #include "config/model_keys.hpp"
-#include "tiltsim/sim/divergence.hpp"
-#include "tiltsim/core/error.hpp"
-#include "tiltsim/core/frames.hpp"
-#include "tiltsim/config/overrides.hpp"
-#include "tiltsim/sim/time_grid.hpp"
-#include "tiltsim/trim/trim_schedule.hpp"
 #include "config/scenario_document.hpp"
 #include "config/yaml_reader.hpp"
+#include "tiltsim/config/overrides.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/time_grid.hpp"
+#include "tiltsim/trim/trim_schedule.hpp"
 
 namespace tiltsim {
 namespace {
@@ -73,11 +73,21 @@ Gains read_gains(const YamlValue& value) {
   MapReader m(value);
   Gains g;
   const std::pair<const char*, double*> fields[] = {
-      {"kp_x", &g.kp_x},         {"kd_x", &g.kd_x},         {"kp_y", &g.kp_y},
-      {"kd_y", &g.kd_y},         {"kp_z", &g.kp_z},         {"kd_z", &g.kd_z},
-      {"kp_phi", &g.kp_phi},     {"kd_phi", &g.kd_phi},     {"kp_theta", &g.kp_theta},
-      {"kd_theta", &g.kd_theta}, {"kp_psi", &g.kp_psi},     {"kd_psi", &g.kd_psi},
-      {"kp_phi_h", &g.kp_phi_h}, {"kd_phi_h", &g.kd_phi_h}, {"kp_theta_h", &g.kp_theta_h},
+      {"kp_x", &g.kp_x},
+      {"kd_x", &g.kd_x},
+      {"kp_y", &g.kp_y},
+      {"kd_y", &g.kd_y},
+      {"kp_z", &g.kp_z},
+      {"kd_z", &g.kd_z},
+      {"kp_phi", &g.kp_phi},
+      {"kd_phi", &g.kd_phi},
+      {"kp_theta", &g.kp_theta},
+      {"kd_theta", &g.kd_theta},
+      {"kp_psi", &g.kp_psi},
+      {"kd_psi", &g.kd_psi},
+      {"kp_phi_h", &g.kp_phi_h},
+      {"kd_phi_h", &g.kd_phi_h},
+      {"kp_theta_h", &g.kp_theta_h},
       {"kd_theta_h", &g.kd_theta_h},
   };
   for (const auto& [key, field] : fields) *field = non_negative(m.required(key));
@@ -131,7 +141,8 @@ SimSettings read_sim(const YamlValue& value) {
   s.dt = positive(dt);
   const YamlValue duration = m.required("duration");
   s.duration = positive(duration);
-  if (s.dt > s.duration) dt.fail(fmt::format("must not exceed sim.duration ({} > {})", s.dt, s.duration));
+  if (s.dt > s.duration)
+    dt.fail(fmt::format("must not exceed sim.duration ({} > {})", s.dt, s.duration));
   if (TimeGrid::steps_for(s.dt, s.duration) < 0) {
     duration.fail(fmt::format("must be a whole number of steps of sim.dt (got {} / {} = {})",
                               s.duration, s.dt, s.duration / s.dt));
@@ -231,7 +242,8 @@ OpenLoop read_open_loop(const YamlValue& value) {
     OpenLoopKey key;
     const YamlValue t = e.required("t");
     key.t = schedule_time(t, open_loop.schedule.empty() ? nullptr : &open_loop.schedule.back().t);
-    if (open_loop.schedule.empty() && key.t != 0.0) t.fail(fmt::format("the first entry must be at t = 0 (got {})", key.t));
+    if (open_loop.schedule.empty() && key.t != 0.0)
+      t.fail(fmt::format("the first entry must be at t = 0 (got {})", key.t));
     key.command.rotor_speeds = rotor_speeds(e.required("rotor_speeds"));
     key.command.tilts = tilts_from_degrees(e.required("tilt_deg"));
     e.finish();
@@ -262,8 +274,10 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
   const bool has_open_loop = m.has("open_loop");
   for (const char* closed_key : {"gains", "reference", "controller"}) {
     if (has_open_loop && m.has(closed_key)) {
-      m.optional(closed_key).fail("not allowed together with open_loop (a scenario is closed "
-                                  "loop with gains and reference, or open loop)");
+      m.optional(closed_key)
+          .fail(
+              "not allowed together with open_loop (a scenario is closed "
+              "loop with gains and reference, or open loop)");
     }
   }
   if (has_open_loop) {
@@ -311,7 +325,9 @@ std::string effective_config_yaml(const std::string& path, const std::vector<Ove
   return effective_config_yaml(load_scenario_document(path, overrides), header_comment);
 }
 
-Vehicle load_vehicle(const std::string& path) { return read_vehicle(load_yaml_file(path, "vehicle")); }
+Vehicle load_vehicle(const std::string& path) {
+  return read_vehicle(load_yaml_file(path, "vehicle"));
+}
 
 Gains load_gains(const std::string& path) { return read_gains(load_yaml_file(path, "gains")); }
 
@@ -335,7 +351,8 @@ ConfigKind detect_kind(const YamlValue& root) {
   if (m.has("sim")) return ConfigKind::kScenario;
   if (m.has("mass")) return ConfigKind::kVehicle;
   if (m.has("kp_phi")) return ConfigKind::kGains;
-  root.fail("cannot tell what this file is: a scenario has 'sim', a vehicle 'mass', gains 'kp_phi'");
+  root.fail(
+      "cannot tell what this file is: a scenario has 'sim', a vehicle 'mass', gains 'kp_phi'");
 }
 
 // Validates an already parsed document as what it is; vehicle and gains documents are named by
@@ -343,9 +360,15 @@ ConfigKind detect_kind(const YamlValue& root) {
 ConfigKind validate_root(const YamlValue& root) {
   const ConfigKind kind = detect_kind(root);
   switch (kind) {
-    case ConfigKind::kScenario: read_scenario(ScenarioDocument{root, {}, {}, {}}); break;
-    case ConfigKind::kVehicle: read_vehicle({root.node, root.file, "vehicle"}); break;
-    case ConfigKind::kGains: read_gains({root.node, root.file, "gains"}); break;
+    case ConfigKind::kScenario:
+      read_scenario(ScenarioDocument{root, {}, {}, {}});
+      break;
+    case ConfigKind::kVehicle:
+      read_vehicle({root.node, root.file, "vehicle"});
+      break;
+    case ConfigKind::kGains:
+      read_gains({root.node, root.file, "gains"});
+      break;
   }
   return kind;
 }

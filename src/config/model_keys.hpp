@@ -6,10 +6,10 @@
 //   initial: rotor_speeds, tilt_deg
 #pragma once
 
+#include "config/yaml_reader.hpp"
+#include "tiltsim/core/state.hpp"
 #include "tiltsim/model/actuator_params.hpp"
 #include "tiltsim/sim/scenario.hpp"
-#include "tiltsim/core/state.hpp"
-#include "config/yaml_reader.hpp"
 
 namespace tiltsim {
 

@@ -1,13 +1,12 @@
-#include "config/applied_overrides.hpp"
-
 #include <fmt/format.h>
 
 #include <cctype>
 #include <optional>
 
+#include "config/applied_overrides.hpp"
+#include "config/scenario_document.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/unreachable.hpp"
-#include "config/scenario_document.hpp"
 
 namespace tiltsim {
 namespace {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "config/applied_overrides.hpp"
-#include "tiltsim/sim/scenario.hpp"
 #include "config/yaml_reader.hpp"
+#include "tiltsim/sim/scenario.hpp"
 
 namespace tiltsim {
 

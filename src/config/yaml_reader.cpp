@@ -1,17 +1,17 @@
 #include "config/yaml_reader.hpp"
 
+#include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <unordered_set>
 
-#include <fmt/format.h>
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
-
+#include "config/input_guard.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/unreachable.hpp"
-#include "config/input_guard.hpp"
 
 namespace tiltsim {
 namespace {
@@ -33,11 +33,16 @@ std::string excerpt(const std::string& text) {
 
 std::string kind_of(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Scalar: return fmt::format("'{}'", excerpt(node.Scalar()));
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Undefined: return "an undefined value";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Scalar:
+      return fmt::format("'{}'", excerpt(node.Scalar()));
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Undefined:
+      return "an undefined value";
   }
   unreachable();
 }
@@ -81,7 +86,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 KeyPathError::KeyPathError(std::string where, std::string key_path, std::string problem)
-    : InputError(fmt::format("{}{}: {}", where, key_path.empty() ? "(document)" : key_path, problem)),
+    : InputError(
+          fmt::format("{}{}: {}", where, key_path.empty() ? "(document)" : key_path, problem)),
       where_(std::move(where)),
       key_path_(std::move(key_path)),
       problem_(std::move(problem)) {}
@@ -166,8 +172,9 @@ Eigen::Matrix<double, N, 1> as_vector(const YamlValue& v) {
   }
   Eigen::Matrix<double, N, 1> out;
   for (int i = 0; i < N; ++i) {
-    out[i] = YamlValue{v.node[static_cast<std::size_t>(i)], v.file, fmt::format("{}[{}]", v.path, i)}
-                 .as_double();
+    out[i] =
+        YamlValue{v.node[static_cast<std::size_t>(i)], v.file, fmt::format("{}[{}]", v.path, i)}
+            .as_double();
   }
   return out;
 }
@@ -256,7 +263,8 @@ class DocumentCounter : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}

@@ -2,12 +2,12 @@
 // "FILE:LINE:COL: key.path: what is wrong"; a missing key is reported at its parent's position.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 #include "tiltsim/core/error.hpp"
 
@@ -57,7 +57,7 @@ class MapReader {
   explicit MapReader(YamlValue map);  // fails unless the node is a map; rejects duplicate keys
 
   YamlValue required(const std::string& key);
-  bool has(const std::string& key) const;  // also records `key` as accepted
+  bool has(const std::string& key) const;      // also records `key` as accepted
   YamlValue optional(const std::string& key);  // call only when has(key)
   // Fails on the first key not taken, listing the accepted ones (taken or asked about by has())
   // and naming the likely intended one when the key is a typo (two edits or fewer).

@@ -1,14 +1,14 @@
 // Memos for the parts of a control step that depend only on the reference attitude, which the
 // scenario holds constant between its schedule entries: the theorem hover operating point
-// (operating_point.hpp) and the controller's feedforward (paper_controller.hpp). Each keeps its last inputs and
-// result and recomputes only when an input changes bitwise (so -0 and +0, which trigonometry tells
-// apart, count as different), which makes every value exactly that of a fresh call.
-// docs/performance.md, "What was optimised".
+// (operating_point.hpp) and the controller's feedforward (paper_controller.hpp). Each keeps its
+// last inputs and result and recomputes only when an input changes bitwise (so -0 and +0, which
+// trigonometry tells apart, count as different), which makes every value exactly that of a fresh
+// call. docs/performance.md, "What was optimised".
 #pragma once
 
 #include "tiltsim/control/paper_controller.hpp"
-#include "tiltsim/core/frames.hpp"
 #include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 

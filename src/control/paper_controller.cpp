@@ -53,8 +53,7 @@ ControlOutput paper_controller(const Vehicle& vehicle, const Gains& gains,
   const double g = vehicle.gravity;
   const double c_psi = feedforward.cos_yaw, s_psi = feedforward.sin_yaw;
   const double limit = gains.max_attitude_correction;
-  const double theta_corr =
-      std::clamp((c_psi * a_des.x() + s_psi * a_des.y()) / g, -limit, limit);
+  const double theta_corr = std::clamp((c_psi * a_des.x() + s_psi * a_des.y()) / g, -limit, limit);
   const double phi_corr = std::clamp(
       (s_psi * a_des.x() - c_psi * a_des.y()) / (g * feedforward.cos_pitch), -limit, limit);
 
@@ -66,8 +65,8 @@ ControlOutput paper_controller(const Vehicle& vehicle, const Gains& gains,
 
   // Eq. (20): attitude PD -> rotor-speed deviations.
   const Eigen::Vector3d& w_des = feedforward.w_des;
-  const double dw_phi = gains.kp_phi * (out.attitude_des.roll - attitude.roll) +
-                        gains.kd_phi * (w_des.x() - w.x());
+  const double dw_phi =
+      gains.kp_phi * (out.attitude_des.roll - attitude.roll) + gains.kd_phi * (w_des.x() - w.x());
   const double dw_theta = gains.kp_theta * (out.attitude_des.pitch - attitude.pitch) +
                           gains.kd_theta * (w_des.y() - w.y());
   const double dw_psi = gains.kp_psi * wrap_angle(out.attitude_des.yaw - attitude.yaw) +

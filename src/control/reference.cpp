@@ -56,8 +56,8 @@ ReferenceSample Reference::at(double t) const {
       const double T = b.t - a.t;
       const double u = (t - a.t) / T;
       auto lerp = [u](double x0, double x1) { return x0 + u * (x1 - x0); };
-      r.attitude = {lerp(a.attitude.roll, b.attitude.roll), lerp(a.attitude.pitch, b.attitude.pitch),
-                    lerp(a.attitude.yaw, b.attitude.yaw)};
+      r.attitude = {lerp(a.attitude.roll, b.attitude.roll),
+                    lerp(a.attitude.pitch, b.attitude.pitch), lerp(a.attitude.yaw, b.attitude.yaw)};
       r.attitude_rate = {(b.attitude.roll - a.attitude.roll) / T,
                          (b.attitude.pitch - a.attitude.pitch) / T,
                          (b.attitude.yaw - a.attitude.yaw) / T};

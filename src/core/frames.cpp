@@ -48,7 +48,7 @@ Eigen::Matrix3d euler_rates_to_body_rates(const EulerAngles& e) {
   const double cf = std::cos(e.roll), sf = std::sin(e.roll);
   const double ct = std::cos(e.pitch), st = std::sin(e.pitch);
   Eigen::Matrix3d E;
-  E << 1.0, 0.0, -st,  //
+  E << 1.0, 0.0, -st,    //
       0.0, cf, sf * ct,  //
       0.0, -sf, cf * ct;
   return E;

@@ -1,11 +1,11 @@
 #include "tiltsim/io/csv_writer.hpp"
 
+#include <fmt/compile.h>
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-
-#include <fmt/compile.h>
-#include <fmt/format.h>
 
 #include "tiltsim/core/error.hpp"
 
@@ -22,7 +22,8 @@ CsvWriter::~CsvWriter() = default;  // the owner calls flush(); a destructor mus
 
 void CsvWriter::reserve_more(std::size_t count) {
   if (size_ + count <= capacity_) return;
-  const std::size_t capacity = std::max(2 * capacity_, std::max(size_ + count, kFlushThreshold * 2));
+  const std::size_t capacity =
+      std::max(2 * capacity_, std::max(size_ + count, kFlushThreshold * 2));
   std::unique_ptr<char[]> grown(new char[capacity]);
   if (size_ > 0) std::memcpy(grown.get(), buffer_.get(), size_);
   buffer_ = std::move(grown);

@@ -2,8 +2,8 @@
 
 #include <variant>
 
-#include "tiltsim/sim/time_grid.hpp"
 #include "tiltsim/io/timeseries.hpp"
+#include "tiltsim/sim/time_grid.hpp"
 
 namespace tiltsim {
 

@@ -1,12 +1,12 @@
 #include "tiltsim/io/output_file.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-
 #include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "tiltsim/core/error.hpp"
 

@@ -42,8 +42,7 @@ std::string csv_cell(const DocumentValue& v) {
 }  // namespace
 
 std::optional<SummaryFormat> summary_format_for_path(const std::string& path) {
-  return enum_from_name(kSummaryFormatExtensions,
-                        std::filesystem::path(path).extension().string());
+  return enum_from_name(kSummaryFormatExtensions, std::filesystem::path(path).extension().string());
 }
 
 Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time) {

@@ -11,10 +11,11 @@ constexpr std::size_t kCommandColumns = 8;
 
 std::vector<std::string> timeseries_columns(bool closed_loop, bool commands) {
   std::vector<std::string> columns = {
-      "t",  "x",  "y",  "z",  "vx", "vy", "vz", "roll_deg", "pitch_deg", "yaw_deg", "p", "q", "r",
-      "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
+      "t", "x", "y",  "z",  "vx", "vy", "vz",        "roll_deg",  "pitch_deg", "yaw_deg",  "p",
+      "q", "r", "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
   if (closed_loop) {
-    for (const char* c : {"x_ref", "y_ref", "z_ref", "roll_ref_deg", "pitch_ref_deg", "yaw_ref_deg"})
+    for (const char* c :
+         {"x_ref", "y_ref", "z_ref", "roll_ref_deg", "pitch_ref_deg", "yaw_ref_deg"})
       columns.emplace_back(c);
   }
   if (commands) {
@@ -36,12 +37,26 @@ void TimeseriesSink::write(const Sample& sample) {
   const EulerAngles e = euler_from_quaternion(s.q_WB);
   std::array<double, kStateColumns + kReferenceColumns + kCommandColumns> v = {
       sample.t,
-      s.p_WB.x(), s.p_WB.y(), s.p_WB.z(),
-      s.v_WB.x(), s.v_WB.y(), s.v_WB.z(),
-      rad_to_deg(e.roll), rad_to_deg(e.pitch), rad_to_deg(e.yaw),
-      s.w_WB_B.x(), s.w_WB_B.y(), s.w_WB_B.z(),
-      u.rotor_speeds[0], u.rotor_speeds[1], u.rotor_speeds[2], u.rotor_speeds[3],
-      rad_to_deg(u.tilts[0]), rad_to_deg(u.tilts[1]), rad_to_deg(u.tilts[2]), rad_to_deg(u.tilts[3])};
+      s.p_WB.x(),
+      s.p_WB.y(),
+      s.p_WB.z(),
+      s.v_WB.x(),
+      s.v_WB.y(),
+      s.v_WB.z(),
+      rad_to_deg(e.roll),
+      rad_to_deg(e.pitch),
+      rad_to_deg(e.yaw),
+      s.w_WB_B.x(),
+      s.w_WB_B.y(),
+      s.w_WB_B.z(),
+      u.rotor_speeds[0],
+      u.rotor_speeds[1],
+      u.rotor_speeds[2],
+      u.rotor_speeds[3],
+      rad_to_deg(u.tilts[0]),
+      rad_to_deg(u.tilts[1]),
+      rad_to_deg(u.tilts[2]),
+      rad_to_deg(u.tilts[3])};
   std::size_t count = kStateColumns;
   if (closed_loop_ && sample.reference != nullptr) {
     const ReferenceSample& r = *sample.reference;

@@ -1,9 +1,8 @@
 #include "tiltsim/model/allocation.hpp"
 
+#include <Eigen/Geometry>
 #include <cassert>
 #include <cmath>
-
-#include <Eigen/Geometry>
 
 #include "tiltsim/core/unreachable.hpp"
 
@@ -26,10 +25,14 @@ Eigen::Vector3d thrust_axis_B(int index, double tilt) {
   // a = cos(tilt) e_z + sin(tilt) (-r_i / l) x e_z. docs/model.md Eq. (M6).
   const double s = std::sin(tilt), c = std::cos(tilt);
   switch (index) {
-    case 0: return {0.0, s, c};   // about -x
-    case 1: return {-s, 0.0, c};  // about -y
-    case 2: return {0.0, -s, c};  // about +x
-    case 3: return {s, 0.0, c};   // about +y
+    case 0:
+      return {0.0, s, c};  // about -x
+    case 1:
+      return {-s, 0.0, c};  // about -y
+    case 2:
+      return {0.0, -s, c};  // about +x
+    case 3:
+      return {s, 0.0, c};  // about +y
   }
   unreachable();  // index is 0..3 (asserted above)
 }
@@ -56,15 +59,13 @@ Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
 const Eigen::Matrix4d& mixing_matrix() {
   // Eq. (19), as printed; columns: (w_h + dw_f, dw_phi, dw_theta, dw_psi).
   static const Eigen::Matrix4d kMixing = (Eigen::Matrix4d() << 1, 0, -1, 1,  //
-                                          1, 1, 0, -1,                         //
-                                          1, 0, 1, 1,                          //
+                                          1, 1, 0, -1,                       //
+                                          1, 0, 1, 1,                        //
                                           1, -1, 0, -1)
                                              .finished();
   return kMixing;
 }
 
-RotorVector pair_tilts(double tilt_1, double tilt_2) {
-  return {tilt_1, tilt_2, -tilt_1, -tilt_2};
-}
+RotorVector pair_tilts(double tilt_1, double tilt_2) { return {tilt_1, tilt_2, -tilt_1, -tilt_2}; }
 
 }  // namespace tiltsim

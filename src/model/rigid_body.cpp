@@ -17,8 +17,7 @@ StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state, const
   StateDot d;
   d.p_dot = state.v_WB;
   // Eq. (M8): Newton in W; drag -diag(C) v_W as in Eq. (2).
-  const Eigen::Vector3d f_W = R_WB * rotors.f_B -
-                              vehicle.linear_drag.cwiseProduct(state.v_WB) -
+  const Eigen::Vector3d f_W = R_WB * rotors.f_B - vehicle.linear_drag.cwiseProduct(state.v_WB) -
                               Eigen::Vector3d(0.0, 0.0, vehicle.mass * vehicle.gravity);
   d.v_dot = f_W / vehicle.mass;
   // Eq. (M9): q_dot = 1/2 q (x) (0, w).
@@ -26,8 +25,8 @@ StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state, const
   d.q_dot = 0.5 * (state.q_WB * w_quat).coeffs();
   // Eq. (M10): Euler's equations in B; rotational drag -diag(C') w as in Eq. (4).
   const Eigen::Vector3d& J = vehicle.inertia;
-  const Eigen::Vector3d tau_B = rotors.tau_B - vehicle.angular_drag.cwiseProduct(w) -
-                                w.cross(J.cwiseProduct(w));
+  const Eigen::Vector3d tau_B =
+      rotors.tau_B - vehicle.angular_drag.cwiseProduct(w) - w.cross(J.cwiseProduct(w));
   d.w_dot = tau_B.cwiseQuotient(J);
   return d;
 }

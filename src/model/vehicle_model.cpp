@@ -1,11 +1,11 @@
 #include "tiltsim/model/vehicle_model.hpp"
 
+#include "tiltsim/core/unreachable.hpp"
 #include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/ground.hpp"
-#include "tiltsim/model/rigid_body.hpp"
 #include "tiltsim/model/paper_dynamics.hpp"
+#include "tiltsim/model/rigid_body.hpp"
 #include "tiltsim/model/rotor_gyro.hpp"
-#include "tiltsim/core/unreachable.hpp"
 
 namespace tiltsim {
 
@@ -79,8 +79,9 @@ StepDerivative::StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool
     : vehicle_(vehicle),
       whole_(vehicle_derivative_for(model)),
       wrench_held_(model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle)),
-      stage_(wrench_held_ ? &held_wrench_stage
-             : model == DynamicsModel::kPaper ? &paper_stage : &rigid_body_stage),
+      stage_(wrench_held_                     ? &held_wrench_stage
+             : model == DynamicsModel::kPaper ? &paper_stage
+                                              : &rigid_body_stage),
       ground_(ground) {}
 
 void StepDerivative::ground_contact(const State& start, State& next) const {

@@ -22,17 +22,30 @@ std::optional<RunFailure> first_offence(const State& s, double t, const AbortLim
   // Every component, in the CSV's order and with its column name (a tilt that is not finite in
   // radians is not finite in degrees either).
   static constexpr const char* kNames[] = {
-      "x",  "y",  "z",  "vx", "vy", "vz", "qx", "qy", "qz", "qw", "p", "q", "r",
-      "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
+      "x", "y", "z",  "vx", "vy", "vz", "qx",        "qy",        "qz",        "qw",       "p",
+      "q", "r", "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
   const double values[] = {
-      s.p_WB.x(),   s.p_WB.y(),  s.p_WB.z(),   s.v_WB.x(),
-      s.v_WB.y(),   s.v_WB.z(),  s.q_WB.x(),   s.q_WB.y(),
-      s.q_WB.z(),   s.q_WB.w(),  s.w_WB_B.x(), s.w_WB_B.y(),
+      s.p_WB.x(),
+      s.p_WB.y(),
+      s.p_WB.z(),
+      s.v_WB.x(),
+      s.v_WB.y(),
+      s.v_WB.z(),
+      s.q_WB.x(),
+      s.q_WB.y(),
+      s.q_WB.z(),
+      s.q_WB.w(),
+      s.w_WB_B.x(),
+      s.w_WB_B.y(),
       s.w_WB_B.z(),
-      s.actuators.rotor_speeds[0], s.actuators.rotor_speeds[1],
-      s.actuators.rotor_speeds[2], s.actuators.rotor_speeds[3],
-      s.actuators.tilts[0], s.actuators.tilts[1],
-      s.actuators.tilts[2], s.actuators.tilts[3],
+      s.actuators.rotor_speeds[0],
+      s.actuators.rotor_speeds[1],
+      s.actuators.rotor_speeds[2],
+      s.actuators.rotor_speeds[3],
+      s.actuators.tilts[0],
+      s.actuators.tilts[1],
+      s.actuators.tilts[2],
+      s.actuators.tilts[3],
   };
   static_assert(std::size(kNames) == std::size(values), "a name for every component");
   // v - v is 0 for a finite v and NaN for an infinite or NaN one, so the sum is 0 exactly when

@@ -19,8 +19,8 @@ namespace tiltsim {
 
 // One step's command and what the metrics and the output report with it.
 struct DriverOutput {
-  ActuatorValues command;    // [rad/s], [rad] asked for over [t, t + dt), before limits and lags
-  EulerAngles attitude;      // [rad] of state.q_WB as the controller measured it ({} open loop)
+  ActuatorValues command;  // [rad/s], [rad] asked for over [t, t + dt), before limits and lags
+  EulerAngles attitude;    // [rad] of state.q_WB as the controller measured it ({} open loop)
   const ReferenceSample* reference = nullptr;  // the reference at t; null in open loop
 };
 

@@ -18,9 +18,10 @@ TimeGrid time_grid(const Scenario& scenario) {
   const long steps = TimeGrid::steps_for(scenario.sim.dt, scenario.sim.duration);
   if (steps < 1 || scenario.output.every < 1) {
     // The loader rejects these; a hand-built Scenario must too (the loop would not end).
-    throw InputError(fmt::format("sim: duration {} is not a whole number of steps of dt {} (or "
-                                 "output.every {} < 1)",
-                                 scenario.sim.duration, scenario.sim.dt, scenario.output.every));
+    throw InputError(
+        fmt::format("sim: duration {} is not a whole number of steps of dt {} (or "
+                    "output.every {} < 1)",
+                    scenario.sim.duration, scenario.sim.dt, scenario.output.every));
   }
   return TimeGrid(scenario.sim.dt, steps);
 }

@@ -8,8 +8,8 @@
 #include <functional>
 #include <vector>
 
-#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/trim/trim_equations.hpp"
 
 namespace tiltsim {

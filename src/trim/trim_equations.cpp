@@ -13,8 +13,8 @@ namespace {
 // Force and torque of rotor `index` per newton of its thrust, at tilt `tilt` [rad]: the terms of
 // docs/model.md Eq. (M7) for w_i^2 = 1 / Kf, i.e. a_i and r_i x a_i + sigma_i (Km / Kf) a_i
 // (allocation.hpp's thrust_axis_B, rotor_position_B, kSpinDirection). Eq. (M7) is linear in w_i^2,
-// so T_i times this column is rotor i's share of rotor_wrench_B (tests/unit/trim/test_trim.cpp checks the
-// sum against it; every trim returned is checked with rotor_wrench_B itself, trim.cpp).
+// so T_i times this column is rotor i's share of rotor_wrench_B (tests/unit/trim/test_trim.cpp
+// checks the sum against it; every trim returned is checked with rotor_wrench_B itself, trim.cpp).
 Wrench unit_rotor_wrench(const Vehicle& vehicle, int index, double tilt) {
   const Eigen::Vector3d a = thrust_axis_B(index, tilt);
   Wrench w;

@@ -1,7 +1,7 @@
 // Helpers shared by every test and by the verification report (no Catch2 here, so
 // tests/verification's library can use them too): the shipped vehicle's numbers, scenarios built
-// in code, a sink that keeps every sample, and paths into the source tree. tests/support/test_support.hpp
-// adds the Catch2-based helpers.
+// in code, a sink that keeps every sample, and paths into the source tree.
+// tests/support/test_support.hpp adds the Catch2-based helpers.
 #pragma once
 
 #include <string>

@@ -17,9 +17,9 @@
 #include "model_test_support.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
-#include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
+#include "tiltsim/sim/simulation.hpp"
 
 namespace tiltsim::test {
 

@@ -5,17 +5,17 @@
 
 #include "model_test_support.hpp"
 #include "tiltsim/config/loader.hpp"
+#include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/paper_controller.hpp"
 #include "tiltsim/core/frames.hpp"
-#include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/sim/simulation.hpp"
 
 namespace tiltsim::verification {
 namespace {
 
 using testing::open_loop_scenario;
-using testing::run;
 using testing::reference_vehicle;
+using testing::run;
 
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   const Eigen::Quaterniond d = a.conjugate() * b;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/sim/scenario.hpp"
 
 namespace tiltsim::verification {

@@ -5,14 +5,14 @@
 #pragma once
 
 #include <string>
-#include <vector>
 #include <string_view>
+#include <vector>
 
+#include "tiltsim/config/overrides.hpp"
 #include "tiltsim/control/gains.hpp"
 #include "tiltsim/core/enum_names.hpp"
-#include "tiltsim/config/overrides.hpp"
-#include "tiltsim/sim/scenario.hpp"
 #include "tiltsim/model/vehicle.hpp"
+#include "tiltsim/sim/scenario.hpp"
 
 namespace tiltsim {
 

@@ -5,7 +5,8 @@
 namespace tiltsim {
 
 struct Gains {
-  // Eq. (23), position PD per world axis: r_ddot_des = r_ddot_T + kd (r_dot_T - r_dot) + kp (r_T - r)
+  // Eq. (23), position PD per world axis: r_ddot_des = r_ddot_T + kd (r_dot_T - r_dot) + kp (r_T -
+  // r)
   double kp_x = 0.0;  // [1/s^2] k_{p,1}
   double kd_x = 0.0;  // [1/s]   k_{d,1}
   double kp_y = 0.0;  // [1/s^2] k_{p,2}

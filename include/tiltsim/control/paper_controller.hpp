@@ -4,9 +4,9 @@
 // A pure function: the caller supplies the hover operating point (operating_point.hpp).
 #pragma once
 
-#include "tiltsim/core/frames.hpp"
 #include "tiltsim/control/gains.hpp"
 #include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
@@ -22,11 +22,11 @@ struct ControlOutput {
 // and the operating point `hover`, not on the state. It is unchanged while the reference attitude
 // is held, so simulate() computes it once per distinct reference attitude.
 struct ControllerFeedforward {
-  double cos_yaw = 1.0;             // cos(psi_T), Eq. (24)
-  double sin_yaw = 0.0;             // sin(psi_T), Eq. (24)
-  double cos_pitch = 1.0;           // cos(theta_h^des), Eq. (24)
-  Eigen::Vector3d w_des{0, 0, 0};   // [rad/s] body-rate reference p^des, q^des, r^des of Eq. (20)
-  double vertical_gain = 0.0;       // [N/(rad/s)] collective gain, docs/model.md Eq. (M15)
+  double cos_yaw = 1.0;            // cos(psi_T), Eq. (24)
+  double sin_yaw = 0.0;            // sin(psi_T), Eq. (24)
+  double cos_pitch = 1.0;          // cos(theta_h^des), Eq. (24)
+  Eigen::Vector3d w_des{0, 0, 0};  // [rad/s] body-rate reference p^des, q^des, r^des of Eq. (20)
+  double vertical_gain = 0.0;      // [N/(rad/s)] collective gain, docs/model.md Eq. (M15)
 };
 
 ControllerFeedforward controller_feedforward(const Vehicle& vehicle,

@@ -3,9 +3,8 @@
 // last) and a hover-attitude reference (linear between entries, held outside them).
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "tiltsim/core/frames.hpp"
 

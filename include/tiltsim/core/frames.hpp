@@ -3,10 +3,10 @@
 // World frame W: inertial, z up; gravity is (0, 0, -g) in W.
 // Body frame B: origin at the centre of mass; x through rotor 1, y through rotor 2, z up along the
 // untilted thrust. Rotors 3 and 4 sit on -x and -y.
-// Attitude: roll phi, pitch theta, yaw psi with R_WB = Rz(psi) Ry(theta) Rx(phi), the paper's Eq. (1)
-// (x-y-z rotation sequence applied to the body, i.e. Z-Y-X Tait-Bryan angles). R_WB maps coordinates
-// in B to coordinates in W: v_W = R_WB v_B. q_WB is the same rotation as a unit quaternion
-// (Hamilton convention, as Eigen::Quaterniond).
+// Attitude: roll phi, pitch theta, yaw psi with R_WB = Rz(psi) Ry(theta) Rx(phi), the paper's Eq.
+// (1) (x-y-z rotation sequence applied to the body, i.e. Z-Y-X Tait-Bryan angles). R_WB maps
+// coordinates in B to coordinates in W: v_W = R_WB v_B. q_WB is the same rotation as a unit
+// quaternion (Hamilton convention, as Eigen::Quaterniond).
 //
 // Names follow the monogram style: p_WB is the position of B in W, v_WB its velocity in W,
 // w_WB_B the angular velocity of B in W expressed in B (p, q, r), f_B and tau_B a force and torque

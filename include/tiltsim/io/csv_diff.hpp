@@ -1,5 +1,5 @@
-// Comparison of two CSV time series (csv_reader.hpp), in the manner of a check-case report: rows are
-// matched by their t value, and for each compared column the largest deviation is reported with
+// Comparison of two CSV time series (csv_reader.hpp), in the manner of a check-case report: rows
+// are matched by their t value, and for each compared column the largest deviation is reported with
 // where it happened (t) and both values.
 //
 // Two values a, b agree when |a - b| <= atol + rtol * max(|a|, |b|) (symmetric in A and B). The

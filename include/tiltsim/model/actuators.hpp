@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "tiltsim/model/actuator_params.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/model/actuator_params.hpp"
 
 namespace tiltsim {
 
@@ -34,7 +34,7 @@ struct ActuatorSaturation {
 
 // What the actuators follow over one step, fixed at its start.
 struct ActuatorDrive {
-  ActuatorValues target;                   // the command clamped into the limits [rad/s], [rad]
+  ActuatorValues target;  // the command clamped into the limits [rad/s], [rad]
   RotorVector tilt_slope = RotorVector::Zero();  // [rad/s] ramp of an ideal, slew-limited servo
   ActuatorSaturation saturated;
 };

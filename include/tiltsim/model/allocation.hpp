@@ -9,9 +9,8 @@
 // sigma = (+1, -1, +1, -1). docs/model.md, Eq. (M5)-(M7).
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
@@ -20,8 +19,8 @@
 namespace tiltsim {
 
 // The domain of a rotor tilt: |theta_i| < 90 deg; at +-90 deg the thrust is horizontal (Eq. (M7)).
-constexpr double kTiltDomainDeg = 90.0;         // [deg]
-constexpr double kTiltDomain = 0.5 * kPi;       // [rad]
+constexpr double kTiltDomainDeg = 90.0;    // [deg]
+constexpr double kTiltDomain = 0.5 * kPi;  // [rad]
 
 // sigma_i: sign of rotor i's reaction torque along its thrust axis (the yaw signs of Eq. (4)).
 constexpr std::array<double, kNumRotors> kSpinDirection = {+1.0, -1.0, +1.0, -1.0};

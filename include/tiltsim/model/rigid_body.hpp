@@ -2,8 +2,8 @@
 // time derivative. No allocation, no I/O.
 #pragma once
 
-#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {

@@ -14,8 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "tiltsim/model/actuators.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/model/actuators.hpp"
 
 namespace tiltsim {
 

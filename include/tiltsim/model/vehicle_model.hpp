@@ -7,9 +7,9 @@
 #include <string_view>
 
 #include "tiltsim/core/enum_names.hpp"
+#include "tiltsim/core/state.hpp"
 #include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/allocation.hpp"
-#include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {

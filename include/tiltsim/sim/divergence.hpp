@@ -21,9 +21,12 @@ namespace tiltsim {
 // Default-constructed, every limit is off (only a non-finite state stops the run): a Scenario built
 // in code gets no limit it did not ask for. A scenario file starts from scenario_abort_defaults().
 struct AbortLimits {
-  double max_tilt_deg = 180.0;  // [deg] body tilt from vertical: angle between z_B and z_W, (0, 180]
-  double max_rate = std::numeric_limits<double>::infinity();  // [rad/s] largest allowed |p|, |q|, |r|
-  double min_altitude = -std::numeric_limits<double>::infinity();  // [m] smallest allowed z (W, z up)
+  double max_tilt_deg =
+      180.0;  // [deg] body tilt from vertical: angle between z_B and z_W, (0, 180]
+  double max_rate =
+      std::numeric_limits<double>::infinity();  // [rad/s] largest allowed |p|, |q|, |r|
+  double min_altitude =
+      -std::numeric_limits<double>::infinity();  // [m] smallest allowed z (W, z up)
 };
 
 // The limits of a scenario file without `sim.abort` (each key of sim.abort replaces its own):

@@ -6,10 +6,10 @@
 #include <limits>
 #include <optional>
 
-#include "tiltsim/model/actuators.hpp"
-#include "tiltsim/core/frames.hpp"
 #include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {
@@ -55,7 +55,7 @@ struct RunMetrics {
   double max_rotor_speed = 0.0;    // [rad/s] any rotor
   double max_rotor_speed_t = 0.0;  // [s]
   RotorSpeedLimits rotor_limits;
-  double time_at_rotor_limit = 0.0;  // [s] steps with any rotor's command clamped, times dt
+  double time_at_rotor_limit = 0.0;      // [s] steps with any rotor's command clamped, times dt
   double time_at_tilt_limit = 0.0;       // [s] steps with any tilt command clamped, times dt
   double time_at_tilt_rate_limit = 0.0;  // [s] steps with a servo held at its slew limit, times dt
 };
@@ -69,9 +69,8 @@ class MetricsAccumulator {
   // the loop converts the attitude once per step; unused in open loop), the actuator command and
   // the values applied over [t, t + dt) (`held` false for the last state, whose actuators act over
   // no step). `reference` is null in open loop.
-  void add(double t, const State& state, const EulerAngles& attitude,
-           const ActuatorValues& command, const ActuatorValues& applied,
-           const ReferenceSample* reference, bool held);
+  void add(double t, const State& state, const EulerAngles& attitude, const ActuatorValues& command,
+           const ActuatorValues& applied, const ReferenceSample* reference, bool held);
 
   // The tilt limits that bound over the step just started (actuators.hpp); called once per step.
   void add_saturation(const ActuatorSaturation& saturated);

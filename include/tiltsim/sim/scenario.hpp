@@ -7,24 +7,24 @@
 #include <variant>
 #include <vector>
 
-#include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/control/gains.hpp"
 #include "tiltsim/control/operating_point.hpp"
-#include "tiltsim/sim/integrators.hpp"
-#include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/control/reference.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
+#include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/integrators.hpp"
 
 namespace tiltsim {
 
 struct SimSettings {
-  double dt = 0.001;                        // [s] fixed step
-  double duration = 0.0;                    // [s] a whole number of steps
+  double dt = 0.001;      // [s] fixed step
+  double duration = 0.0;  // [s] a whole number of steps
   Integrator integrator = Integrator::kEuler;
   DynamicsModel model = DynamicsModel::kRigidBody;  // sim.model: rigid_body | paper
   bool ground = true;  // sim.ground: the vehicle cannot go below z = 0 (ground.hpp)
-  AbortLimits abort;  // sim.abort: limits that stop the run as diverged
+  AbortLimits abort;   // sim.abort: limits that stop the run as diverged
 };
 
 struct OutputSettings {

@@ -12,12 +12,12 @@
 #include <optional>
 #include <string>
 
-#include "tiltsim/core/frames.hpp"
-#include "tiltsim/sim/metrics.hpp"
 #include "tiltsim/control/reference.hpp"
-#include "tiltsim/sim/divergence.hpp"
-#include "tiltsim/sim/scenario.hpp"
+#include "tiltsim/core/frames.hpp"
 #include "tiltsim/core/state.hpp"
+#include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/metrics.hpp"
+#include "tiltsim/sim/scenario.hpp"
 
 namespace tiltsim {
 
@@ -42,7 +42,7 @@ struct RunResult {
   long steps_completed = 0;  // integration steps taken
   double t_end = 0.0;        // [s] time of the last finite state
   std::optional<RunFailure> failure;
-  RunMetrics metrics;        // over every step (metrics.hpp); no settling time if the run failed
+  RunMetrics metrics;  // over every step (metrics.hpp); no settling time if the run failed
 };
 
 // Called every kProgressInterval steps with the current time and the run's duration [s]; the

@@ -13,7 +13,9 @@ class TimeGrid {
 
   double dt() const { return dt_; }
   long steps() const { return steps_; }
-  double time(long k) const { return rate_ > 0 ? static_cast<double>(k) / rate_ : static_cast<double>(k) * dt_; }
+  double time(long k) const {
+    return rate_ > 0 ? static_cast<double>(k) / rate_ : static_cast<double>(k) * dt_;
+  }
 
  private:
   double dt_;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "tiltsim/trim/trim.hpp"
 #include "tiltsim/model/vehicle.hpp"
+#include "tiltsim/trim/trim.hpp"
 
 namespace tiltsim {
 

@@ -38,7 +38,7 @@ constexpr double kTrimResidualTolerance = 1e-12;
 struct TrimLimits {
   double tilt_min = -kTiltDomain;  // [rad] a tilt must be >= tilt_min and > -90 deg
   double tilt_max = kTiltDomain;   // [rad] a tilt must be <= tilt_max and < 90 deg
-  double speed_min = 0.0;        // [rad/s] w_i >= speed_min (0: only w_i^2 >= 0)
+  double speed_min = 0.0;          // [rad/s] w_i >= speed_min (0: only w_i^2 >= 0)
   double speed_max = std::numeric_limits<double>::infinity();  // [rad/s] w_i <= speed_max
 };
 

@@ -30,8 +30,8 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct TrimUnknowns {
   RotorVector thrusts = RotorVector::Zero();  // [N] T_i = Kf w_i^2 (may be < 0 while solving)
-  double tilt_1 = 0.0;                  // [rad] theta_1 = -theta_3
-  double tilt_2 = 0.0;                  // [rad] theta_2 = -theta_4
+  double tilt_1 = 0.0;                        // [rad] theta_1 = -theta_3
+  double tilt_2 = 0.0;                        // [rad] theta_2 = -theta_4
 };
 
 // The flat vector (T_1, T_2, T_3, T_4, theta_1, theta_2) the solver works on, and back.

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "tiltsim/control/reference.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
-#include "tiltsim/control/reference.hpp"
 #include "tiltsim/core/state.hpp"
-#include "tiltsim/trim/trim.hpp"
 #include "tiltsim/model/vehicle.hpp"
+#include "tiltsim/trim/trim.hpp"
 
 namespace tiltsim {
 
@@ -78,8 +78,9 @@ class TrimSchedule {
 // cached.
 constexpr std::size_t kTrimScheduleCacheSize = 4;
 
-std::shared_ptr<const TrimSchedule> shared_trim_schedule(
-    const Vehicle& vehicle, const std::vector<AttitudeKey>& keys, const TrimLimits& limits,
-    double max_spacing = kTrimScheduleSpacing);
+std::shared_ptr<const TrimSchedule> shared_trim_schedule(const Vehicle& vehicle,
+                                                         const std::vector<AttitudeKey>& keys,
+                                                         const TrimLimits& limits,
+                                                         double max_spacing = kTrimScheduleSpacing);
 
 }  // namespace tiltsim

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <string>
 
-#include "tiltsim/core/error.hpp"
 #include "config/input_guard.hpp"
 #include "test_support.hpp"
+#include "tiltsim/core/error.hpp"
 
 using namespace tiltsim;
 

@@ -73,7 +73,8 @@ std::string error_loading(const TempDir& dir, const std::string& name, const std
 }
 
 std::string scenario_error(const TempDir& dir, const std::string& text) {
-  return error_loading(dir, "scenario.yaml", text, [](const std::string& p) { return load_scenario(p); });
+  return error_loading(dir, "scenario.yaml", text,
+                       [](const std::string& p) { return load_scenario(p); });
 }
 
 // "FILE:LINE:COL: KEY: " for a file in `dir`.
@@ -268,7 +269,8 @@ TEST_CASE("a wrong type is an error naming what was found", "[config][errors]") 
   CHECK(vehicle_error("mass: 0.468", "mass: heavy") ==
         where(dir, "v.yaml", 1, 7, "vehicle.mass") + "expected a number, got 'heavy'");
   CHECK(vehicle_error("mass: 0.468", "mass: \"0.5\"") ==
-        where(dir, "v.yaml", 1, 7, "vehicle.mass") + "expected a number, got the quoted string '0.5'");
+        where(dir, "v.yaml", 1, 7, "vehicle.mass") +
+            "expected a number, got the quoted string '0.5'");
   CHECK(vehicle_error("mass: 0.468", "mass: [1, 2]") ==
         where(dir, "v.yaml", 1, 7, "vehicle.mass") + "expected a number, got a sequence");
   // An empty value has no position of its own: it is located at its key.

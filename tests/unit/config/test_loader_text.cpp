@@ -101,9 +101,9 @@ TEST_CASE("sim.abort values are checked") {
 }
 
 TEST_CASE("an initial state outside sim.abort is bad input, located at initial") {
-  const std::string message =
-      scenario_error(std::string(kOpenLoopHead) +
-                     "sim: {dt: 0.001, duration: 1.0, ground: false}\ninitial: {position: [0, 0, -1]}\n");
+  const std::string message = scenario_error(
+      std::string(kOpenLoopHead) +
+      "sim: {dt: 0.001, duration: 1.0, ground: false}\ninitial: {position: [0, 0, -1]}\n");
   CHECK(message == kSource +
                        "/scenarios/t.yaml:5:10: initial: the initial state is outside sim.abort: "
                        "z = -1 is below sim.abort.min_altitude = -0.1");

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <string>
 
+#include "test_support.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
-#include "test_support.hpp"
 
 using namespace tiltsim;
 
@@ -23,8 +23,7 @@ const char* const kVehicle =
 // `initial` are spliced in. Returns its path.
 std::string write_scenario(const std::string& name, const std::string& vehicle_extra,
                            const std::string& sim_extra, const std::string& initial = "") {
-  const std::filesystem::path dir =
-      tiltsim::test::scratch_root() / "tiltsim_config_model_test";
+  const std::filesystem::path dir = tiltsim::test::scratch_root() / "tiltsim_config_model_test";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream out(path);

@@ -6,11 +6,11 @@
 #include <fstream>
 #include <string>
 
-#include "tiltsim/config/loader.hpp"
-#include "tiltsim/core/error.hpp"
-#include "tiltsim/config/overrides.hpp"
 #include "config/scenario_document.hpp"
 #include "test_support.hpp"
+#include "tiltsim/config/loader.hpp"
+#include "tiltsim/config/overrides.hpp"
+#include "tiltsim/core/error.hpp"
 
 namespace {
 
@@ -102,7 +102,8 @@ TEST_CASE("override errors name the argument, with the loader's key path and pro
     return error_of([&] { tiltsim::load_scenario(kPaper, sets(texts)); });
   };
   CHECK(load({"gains.kp_phii=3"})
-            .rfind("--set gains.kp_phii=3: gains.kp_phii: unknown key (did you mean 'kp_phi'? expected one of: kp_x, ",
+            .rfind("--set gains.kp_phii=3: gains.kp_phii: unknown key (did you mean 'kp_phi'? "
+                   "expected one of: kp_x, ",
                    0) == 0);
   CHECK(load({"gains.kp_phi=-3"}) == "--set gains.kp_phi=-3: gains.kp_phi: must be >= 0 (got -3)");
   CHECK(load({"vehicle.mass=0"}) == "--set vehicle.mass=0: vehicle.mass: must be > 0 (got 0)");

@@ -1,7 +1,6 @@
 // The {enumerator, name} tables (enum_names.hpp): every enum with names reads back what it writes,
 // rejects other spellings, and lists its names in table order for error messages.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "tiltsim/config/loader.hpp"

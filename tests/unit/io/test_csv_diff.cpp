@@ -7,10 +7,10 @@
 #include <limits>
 #include <string>
 
+#include "test_support.hpp"
+#include "tiltsim/core/error.hpp"
 #include "tiltsim/io/csv_diff.hpp"
 #include "tiltsim/io/csv_reader.hpp"
-#include "tiltsim/core/error.hpp"
-#include "test_support.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/output_file.hpp"
 #include "tiltsim/io/timeseries.hpp"
 

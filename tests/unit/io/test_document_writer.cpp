@@ -1,7 +1,6 @@
 // The document emitter (document_writer.hpp): one document in YAML, JSON and text, numbers in
 // shortest round-trip form, strings escaped once for both JSON and YAML.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <string>

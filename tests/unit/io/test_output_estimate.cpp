@@ -6,8 +6,8 @@
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/output_estimate.hpp"
-#include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/io/timeseries.hpp"
+#include "tiltsim/sim/simulation.hpp"
 
 using namespace tiltsim;
 

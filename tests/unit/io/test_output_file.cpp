@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include "test_support.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/io/output_file.hpp"
-#include "test_support.hpp"
 
 using namespace tiltsim;
 namespace fs = std::filesystem;

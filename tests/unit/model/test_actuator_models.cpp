@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "tiltsim/model/actuators.hpp"
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/actuators.hpp"
 
 using namespace tiltsim;
 

@@ -4,13 +4,13 @@
 
 #include "model_test_support.hpp"
 #include "tiltsim/config/loader.hpp"
-#include "tiltsim/core/frames.hpp"
 #include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/core/frames.hpp"
 
 using namespace tiltsim;
 using tiltsim::testing::open_loop_scenario;
-using tiltsim::testing::run;
 using tiltsim::testing::reference_vehicle;
+using tiltsim::testing::run;
 using tiltsim::testing::source_path;
 
 TEST_CASE("a vehicle resting on the ground with too little thrust stays exactly at rest",

@@ -4,18 +4,18 @@
 #include <cmath>
 
 #include "model_test_support.hpp"
-#include "tiltsim/model/allocation.hpp"
-#include "tiltsim/model/rigid_body.hpp"
-#include "tiltsim/core/frames.hpp"
 #include "tiltsim/control/operating_point.hpp"
-#include "tiltsim/sim/integrators.hpp"
-#include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/paper_dynamics.hpp"
+#include "tiltsim/model/rigid_body.hpp"
+#include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/sim/integrators.hpp"
 
 using namespace tiltsim;
 using tiltsim::testing::open_loop_scenario;
-using tiltsim::testing::run;
 using tiltsim::testing::reference_vehicle;
+using tiltsim::testing::run;
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "test_support.hpp"
+#include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/rigid_body.hpp"
-#include "tiltsim/control/operating_point.hpp"
 
 using namespace tiltsim;
 using tiltsim::test::euler_deg;

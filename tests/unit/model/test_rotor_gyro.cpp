@@ -3,14 +3,14 @@
 #include <cmath>
 
 #include "model_test_support.hpp"
-#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/rotor_gyro.hpp"
 
 using namespace tiltsim;
 using tiltsim::testing::open_loop_scenario;
-using tiltsim::testing::run;
 using tiltsim::testing::reference_vehicle;
+using tiltsim::testing::run;
 
 TEST_CASE("thrust axis tilt derivative matches a central difference of thrust_axis_B", "[gyro]") {
   const double h = 1e-6;

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "model_test_support.hpp"
-#include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/config/loader.hpp"
+#include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/sim/simulation.hpp"
 
 using namespace tiltsim;
@@ -21,7 +21,9 @@ State tilted_about_x(double tilt_deg) {
 
 }  // namespace
 
-TEST_CASE("a scenario file's abort limits default to 80 deg of tilt, 50 rad/s and 0.1 m below the start plane") {
+TEST_CASE(
+    "a scenario file's abort limits default to 80 deg of tilt, 50 rad/s and 0.1 m below the start "
+    "plane") {
   const AbortLimits limits = scenario_abort_defaults();
   CHECK(limits.max_tilt_deg == 80.0);
   CHECK(limits.max_rate == 50.0);
@@ -47,8 +49,9 @@ TEST_CASE("divergence() is the per-step check, for any state and limits") {
   fast.w_WB_B.z() = -60.0;
   State low;
   low.p_WB.z() = -0.2;
-  const std::vector<State> states = {State{}, tilted_about_x(79.9), tilted_about_x(80.1),
-                                     tilted_about_x(180.0), nan_state, fast, low};
+  const std::vector<State> states = {
+      State{}, tilted_about_x(79.9), tilted_about_x(80.1), tilted_about_x(180.0), nan_state, fast,
+      low};
   for (const AbortLimits& limits : {scenario_abort_defaults(), AbortLimits{}}) {
     for (const State& s : states) {
       const auto pure = divergence(s, 2.5, limits);

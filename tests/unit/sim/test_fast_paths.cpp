@@ -1,7 +1,8 @@
 // The shortcuts taken for speed change no bit of any result: each is compared, bit for bit, with
 // the straightforward computation it replaces.
-#include <catch2/catch.hpp>
+#include <fmt/format.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,17 +13,15 @@
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-
-#include "test_support.hpp"
-#include "tiltsim/model/actuators.hpp"
-#include "tiltsim/config/loader.hpp"
-#include "tiltsim/control/paper_controller.hpp"
-#include "tiltsim/io/csv_writer.hpp"
-#include "tiltsim/model/rigid_body.hpp"
 #include "control/feedforward_memo.hpp"
-#include "tiltsim/core/frames.hpp"
+#include "test_support.hpp"
+#include "tiltsim/config/loader.hpp"
 #include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/control/paper_controller.hpp"
+#include "tiltsim/core/frames.hpp"
+#include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/model/actuators.hpp"
+#include "tiltsim/model/rigid_body.hpp"
 #include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/sim/time_grid.hpp"
@@ -231,27 +230,34 @@ TEST_CASE("the hover and feedforward memos return what a fresh call returns, bit
   long hover_mismatches = 0, feedforward_mismatches = 0;
   for (int k = 0; k < 4000; ++k) {
     switch (pick(rng)) {
-      case 0: reference.attitude.pitch = angle(rng); break;
-      case 1: reference.attitude.roll = angle(rng); break;
+      case 0:
+        reference.attitude.pitch = angle(rng);
+        break;
+      case 1:
+        reference.attitude.roll = angle(rng);
+        break;
       case 2:  // +0 -> -0 -> +0: equal as numbers, but sin(-0) = -0
         reference.attitude.yaw = std::signbit(reference.attitude.yaw) ? 0.0 : -0.0;
         break;
-      case 3: reference.attitude_rate.pitch = angle(rng); break;
+      case 3:
+        reference.attitude_rate.pitch = angle(rng);
+        break;
       case 4:
         trim_like.rotor_speeds[k % 4] += 1.0;
         use_trim_like = !use_trim_like;
         break;
-      default: break;  // held
+      default:
+        break;  // held
     }
     const ActuatorValues& hover = hover_memo.get(vehicle, reference.attitude);
     if (!same_bits(hover, theorem_hover(vehicle, reference.attitude))) ++hover_mismatches;
     const ActuatorValues& operating = use_trim_like ? trim_like : hover;
     const ControllerFeedforward& ff = feedforward_memo.get(vehicle, reference, operating);
     const ControllerFeedforward fresh = controller_feedforward(vehicle, reference, operating);
-    const bool same = bits(ff.cos_yaw) == bits(fresh.cos_yaw) &&
-                      bits(ff.sin_yaw) == bits(fresh.sin_yaw) &&
-                      bits(ff.cos_pitch) == bits(fresh.cos_pitch) && same_bits(ff.w_des, fresh.w_des) &&
-                      bits(ff.vertical_gain) == bits(fresh.vertical_gain);
+    const bool same =
+        bits(ff.cos_yaw) == bits(fresh.cos_yaw) && bits(ff.sin_yaw) == bits(fresh.sin_yaw) &&
+        bits(ff.cos_pitch) == bits(fresh.cos_pitch) && same_bits(ff.w_des, fresh.w_des) &&
+        bits(ff.vertical_gain) == bits(fresh.vertical_gain);
     if (!same) ++feedforward_mismatches;
   }
   CHECK(hover_mismatches == 0);

@@ -142,11 +142,11 @@ TEST_CASE("rotor speeds: the maximum applied, and the time with any rotor's comm
   // command, then applied (clamped into [0, 700] as the actuators would)
   add(m, 0.000, State{}, speeds(600, -5, 600, 0), speeds(600, 0, 600, 0), nullptr, true);  // counts
   add(m, 0.001, State{}, speeds(650, 0, 690, 610), speeds(650, 0, 690, 610), nullptr,
-        true);  // on the bound, not beyond
+      true);  // on the bound, not beyond
   add(m, 0.002, State{}, speeds(750, 620, 690, 610), speeds(700, 620, 690, 610), nullptr,
-        true);  // counts
+      true);  // counts
   add(m, 0.003, State{}, speeds(-1, 0, 0, 0), speeds(0, 0, 0, 0), nullptr,
-        false);  // acts over no step
+      false);  // acts over no step
   const tiltsim::RunMetrics r = m.finish();
   CHECK(r.max_rotor_speed == 700.0);
   CHECK(r.max_rotor_speed_t == 0.002);

@@ -6,9 +6,8 @@
 // under a sanitizer, which owns malloc) malloc, calloc and realloc, which Eigen's dynamic-size
 // types and C libraries use. The counter is only read, never reset, so concurrent or earlier
 // allocations cannot hide one: each check compares two readings taken inside one run.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
@@ -16,8 +15,8 @@
 
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/io/csv_writer.hpp"
-#include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/io/timeseries.hpp"
+#include "tiltsim/sim/simulation.hpp"
 
 namespace {
 
@@ -207,7 +206,7 @@ TEST_CASE("a run streaming its CSV allocates the same however long it is") {
     std::fclose(file);
     return count;
   };
-  const long short_run = allocations_of_run(12.0);   // 12,001 rows, ~5 MB of CSV
-  const long long_run = allocations_of_run(60.0);    // 60,001 rows, ~25 MB of CSV
+  const long short_run = allocations_of_run(12.0);  // 12,001 rows, ~5 MB of CSV
+  const long long_run = allocations_of_run(60.0);   // 60,001 rows, ~25 MB of CSV
   REQUIRE(long_run == short_run);
 }

@@ -1,16 +1,16 @@
 // The simulation loop end to end through the library: the time grid and rows, equilibria that
 // must hold (level hover, Theorem 1 with Km = 0), an open-loop schedule against its analytic
 // solution, the paper's mission figures, determinism, and a run that fails.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "test_support.hpp"
-#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/config/loader.hpp"
+#include "tiltsim/model/allocation.hpp"
 #include "tiltsim/sim/simulation.hpp"
 #include "tiltsim/sim/time_grid.hpp"
 
@@ -358,9 +358,9 @@ TEST_CASE("a vehicle changed after loading flies its own trims, as if loaded tha
   Scenario changed = shipped_scenario("paper_pitch18_trim");
   const double mass = 1.05 * changed.vehicle.mass;  // [kg]
   changed.vehicle.mass = mass;
-  const Scenario loaded = load_scenario(
-      source_path("scenarios/paper_pitch18_trim.yaml"),
-      {Override{"--set vehicle.mass", "vehicle.mass", fmt::format("{}", mass)}});
+  const Scenario loaded =
+      load_scenario(source_path("scenarios/paper_pitch18_trim.yaml"),
+                    {Override{"--set vehicle.mass", "vehicle.mass", fmt::format("{}", mass)}});
   REQUIRE(loaded.vehicle.mass == mass);
   const Run a = run(changed), b = run(loaded);
   REQUIRE_FALSE(a.result.failure);
@@ -368,11 +368,10 @@ TEST_CASE("a vehicle changed after loading flies its own trims, as if loaded tha
   bool identical = true;
   for (std::size_t i = 0; i < a.samples.size() && identical; ++i) {
     const RecordedSample &x = a.samples[i], &y = b.samples[i];
-    identical = x.state.p_WB == y.state.p_WB && x.state.v_WB == y.state.v_WB &&
-                x.state.q_WB.coeffs() == y.state.q_WB.coeffs() &&
-                x.state.w_WB_B == y.state.w_WB_B &&
-                x.command.rotor_speeds == y.command.rotor_speeds &&
-                x.command.tilts == y.command.tilts;
+    identical =
+        x.state.p_WB == y.state.p_WB && x.state.v_WB == y.state.v_WB &&
+        x.state.q_WB.coeffs() == y.state.q_WB.coeffs() && x.state.w_WB_B == y.state.w_WB_B &&
+        x.command.rotor_speeds == y.command.rotor_speeds && x.command.tilts == y.command.tilts;
   }
   CHECK(identical);
   CHECK(a.result.metrics.final_position_error == b.result.metrics.final_position_error);

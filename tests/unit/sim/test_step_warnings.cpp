@@ -5,7 +5,8 @@
 
 using namespace tiltsim;
 
-TEST_CASE("a step too coarse for a time constant is reported with its numbers", "[actuators][step]") {
+TEST_CASE("a step too coarse for a time constant is reported with its numbers",
+          "[actuators][step]") {
   ActuatorParams p;
   CHECK(actuator_step_warnings(p, 0.01, Integrator::kEuler).empty());  // ideal: nothing to say
   p.motor_time_constant = 0.02;

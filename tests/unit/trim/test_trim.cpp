@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "tiltsim/model/allocation.hpp"
+#include "test_support.hpp"
 #include "tiltsim/config/loader.hpp"
-#include "tiltsim/model/rigid_body.hpp"
-#include "tiltsim/trim/envelope.hpp"
-#include "tiltsim/core/error.hpp"
 #include "tiltsim/control/operating_point.hpp"
+#include "tiltsim/core/error.hpp"
+#include "tiltsim/model/allocation.hpp"
+#include "tiltsim/model/rigid_body.hpp"
 #include "tiltsim/sim/simulation.hpp"
+#include "tiltsim/trim/envelope.hpp"
 #include "tiltsim/trim/trim.hpp"
 #include "tiltsim/trim/trim_equations.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
-#include "test_support.hpp"
 
 using namespace tiltsim;
 
@@ -393,8 +393,7 @@ TEST_CASE("Trim schedule: an attitude without a trim is reported at its entry", 
 
 TEST_CASE("Config: hover: trim, and an attitude entry without a trim is a located error",
           "[trim][config]") {
-  const std::filesystem::path dir =
-      tiltsim::test::scratch_root() / "tiltsim_test_trim_config";
+  const std::filesystem::path dir = tiltsim::test::scratch_root() / "tiltsim_test_trim_config";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "bad_trim.yaml").string();
   {
@@ -430,8 +429,7 @@ TEST_CASE("Config: hover: trim, and an attitude entry without a trim is a locate
   CHECK(trim->node_count() > 100);
 }
 
-TEST_CASE("Trim schedule cache: one computation per distinct input, never a stale one",
-          "[trim]") {
+TEST_CASE("Trim schedule cache: one computation per distinct input, never a stale one", "[trim]") {
   const Vehicle v = shipped_vehicle();
   const std::vector<AttitudeKey> keys = {{0.0, attitude_deg(0.0, 0.0)},
                                          {1.0, attitude_deg(0.0, 2.0)}};
