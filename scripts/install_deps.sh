@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages tiltsim needs to build and test, if any is missing.
 #   scripts/install_deps.sh        what the Quick start needs (build and test)
 #   scripts/install_deps.sh --ci   also what .ci/run needs: clang++ and libFuzzer (the
-#                                  reproducibility check's clang builds and scripts/dev/fuzz.sh)
+#                                  reproducibility check's clang builds and scripts/dev/fuzz.sh),
+#                                  clang-format-14 (scripts/dev/check_format.sh)
 # Runs apt-get as root, or through sudo. Safe to run again: does nothing when all are present.
 # `--bench` adds the optional tools of scripts/dev/bench.sh.
 set -euo pipefail
@@ -12,7 +13,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev catch2
   python3-matplotlib parallel bsdutils   # plots, sweeps (GNU parallel), script(1) for the tty test
 )
-ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
+ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14)
 # Optional: what scripts/dev/bench.sh needs (Google Benchmark, hyperfine, GNU time), with --bench.
 optional_bench=(libbenchmark-dev hyperfine time)
 if [[ ${1:-} == --ci ]]; then
