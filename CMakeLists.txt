@@ -103,6 +103,7 @@ add_executable(tiltsim
   src/cli/diff_command.cpp
   src/cli/envelope_command.cpp
   src/cli/exit_code.cpp
+  src/cli/help_text.cpp
   src/cli/progress.cpp
   src/cli/run_arguments.cpp
   src/cli/run_command.cpp

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "help_text.hpp"
 #include "run_arguments.hpp"
 #include "run_command.hpp"
 #include "tiltsim/core/error.hpp"
@@ -208,10 +209,7 @@ std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::ve
 }  // namespace
 
 CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
-  CLI::App* cmd = app.add_subcommand(
-      "batch",
-      "Run many scenarios from one process: each line of JOBS holds the arguments of one "
-      "`tiltsim run` ('#' comments, blank lines skipped)");
+  CLI::App* cmd = app.add_subcommand("batch", "Run many scenarios from a jobs file in one process");
   cmd->add_option("JOBS", options.jobs_path, "Jobs file, one run per line")->required();
   cmd->add_option("-j,--jobs", options.workers, "Worker processes (default: the number of cores)")
       ->check(CLI::Range(1, 4096));
@@ -224,6 +222,15 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
       ->type_name("FILE");
   cmd->add_flag("--logs", options.logs,
                 "Each job's stderr to its own file: its CSV's path with .csv replaced by .log");
+  cmd->footer(help_footer({
+      {"Jobs file",
+       {"Each line of JOBS holds the arguments of one `tiltsim run` ('#' comments, blank lines",
+        "skipped). Every line is checked before any job runs; each job writes the files its",
+        "`tiltsim run` would, byte for byte. The exit code is the largest of the jobs'."}},
+      examples({"printf 'scenarios/hover.yaml -o hover.csv\\nscenarios/roll_hover.yaml -o "
+                "roll.csv\\n' >runs.jobs",
+                "tiltsim batch runs.jobs -j 2 --status runs.status"}),
+  }));
   return cmd;
 }
 

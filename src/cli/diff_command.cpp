@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "help_text.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/io/csv_diff.hpp"
 #include "tiltsim/io/csv_reader.hpp"
@@ -81,16 +82,22 @@ void print_report(const DiffOptions& o, const CsvDiff& d) {
 }  // namespace
 
 CLI::App* add_diff_subcommand(CLI::App& app, DiffOptions& options) {
-  CLI::App* cmd = app.add_subcommand("diff",
-                                     "Compare two CSV time series row by row (matched by t): exit "
-                                     "0 within tolerance, 1 outside it "
-                                     "(or NaN/inf, different columns or t's), 2 unreadable input");
+  CLI::App* cmd =
+      app.add_subcommand("diff", "Compare two CSV time series row by row, matched by t");
   cmd->add_option("a", options.path_a, "First CSV (A)")->required();
   cmd->add_option("b", options.path_b, "Second CSV (B)")->required();
   cmd->add_option("--rtol", options.rtol, "Relative tolerance (default 0)");
   cmd->add_option("--atol", options.atol, "Absolute tolerance (default 0)");
   cmd->add_option("--columns", options.columns, "Compare only these columns (comma-separated)")
       ->delimiter(',');
+  cmd->footer(help_footer({
+      {"Exit status",
+       {"0  within tolerance: |a - b| <= atol + rtol * max(|a|, |b|) for every value compared",
+        "1  outside it, or a NaN/inf, different columns or different t's", "2  unreadable input"}},
+      examples({"tiltsim run scenarios/paper_pitch18.yaml -o euler.csv -q",
+                "tiltsim run scenarios/paper_pitch18.yaml -o rk4.csv -q --integrator rk4",
+                "tiltsim diff euler.csv rk4.csv --columns x,y,z --atol 1e-3"}),
+  }));
   return cmd;
 }
 

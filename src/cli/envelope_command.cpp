@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "help_text.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
@@ -15,15 +16,19 @@
 namespace tiltsim::cli {
 
 CLI::App* add_envelope_subcommand(CLI::App& app, EnvelopeOptions& options) {
-  CLI::App* cmd = app.add_subcommand(
-      "envelope",
-      "Tabulate over a roll-pitch grid which attitudes can be held, and their trims (CSV)");
+  CLI::App* cmd = app.add_subcommand("envelope", "Tabulate the trims over a roll-pitch grid (CSV)");
   cmd->add_option("vehicle", options.vehicle_path, "Vehicle YAML file")->required();
   cmd->add_option("--step-deg", options.step_deg, "Grid step [deg] (default 1)");
   cmd->add_option("--max-deg", options.max_deg,
                   "Roll and pitch run from -MAX to MAX [deg], MAX in (0, 90) (default 60)");
   cmd->add_option("-o,--output", options.output_path,
                   "Output CSV (default: envelope.csv here; '-' for stdout)");
+  cmd->footer(help_footer({
+      {"Output",
+       {"One CSV row per attitude of the grid: which attitudes can be held, and their trims;",
+        "on stderr how many can be held. scripts/plot_envelope.py draws it."}},
+      examples({"tiltsim envelope configs/vehicle.yaml --step-deg 5 -o envelope.csv"}),
+  }));
   return cmd;
 }
 

@@ -2,6 +2,7 @@
 // Builds the command line (each command registers its own subcommand), parses it, runs the chosen
 // command and returns its exit code (exit_code.hpp); what a command throws is reported here.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "diff_command.hpp"
 #include "envelope_command.hpp"
 #include "exit_code.hpp"
+#include "help_text.hpp"
 #include "run_arguments.hpp"
 #include "run_command.hpp"
 #include "tiltsim/core/version.hpp"
@@ -17,7 +19,8 @@
 
 int main(int argc, char** argv) {
   namespace cli = tiltsim::cli;
-  CLI::App app{"tiltsim: batch simulator of the single-axis tilting-rotor quadcopter"};
+  // Named "tiltsim" whatever argv[0] is, so that every usage line reads "tiltsim COMMAND ...".
+  CLI::App app{"tiltsim - batch simulator of the single-axis tilting-rotor quadcopter", "tiltsim"};
   app.set_version_flag("--version", std::string("tiltsim ") + tiltsim::kVersion);
   app.require_subcommand(1);
 
@@ -33,11 +36,31 @@ int main(int argc, char** argv) {
   CLI::App* trim_cmd = cli::add_trim_subcommand(app, trim);
   cli::EnvelopeOptions envelope;
   CLI::App* envelope_cmd = cli::add_envelope_subcommand(app, envelope);
+  app.footer(cli::help_footer({
+      {"",
+       {"tiltsim COMMAND --help shows a command's options and examples. The examples' paths are",
+        "those of the source tree (see Files)."}},
+      {"Exit status",
+       {"0  ok",
+        "1  the work failed: a run diverged, the CSVs differ (diff), no trim exists (trim)",
+        "2  bad input or usage: a located message FILE:LINE:COL: key.path: problem; no output",
+        "3  internal error: a bug to report"}},
+      {"Files",
+       {"scenarios/  the shipped scenarios (installed: share/tiltsim/scenarios/)",
+        "configs/    the shipped vehicles and gains (installed: share/tiltsim/configs/)"}},
+      cli::examples({"tiltsim run scenarios/paper_pitch18.yaml -o run.csv --summary run.yaml",
+                     "tiltsim trim configs/vehicle.yaml --roll-deg 0 --pitch-deg 18"}),
+  }));
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // Usage errors are bad input; --help and --version exit 0.
+    // Usage errors are bad input; --help and --version exit 0. A command given nothing at all
+    // prints its usage and examples instead of CLI11's "X is required".
+    if (const CLI::App* bare = cli::command_without_arguments(app, argc, e)) {
+      std::fputs(cli::no_arguments_help(app, *bare).c_str(), stderr);
+      return cli::exit_status(cli::ExitCode::kBadInput);
+    }
     return cli::exit_status(app.exit(e) == 0 ? cli::ExitCode::kOk : cli::ExitCode::kBadInput);
   }
   return cli::exit_status(cli::report_errors([&] {

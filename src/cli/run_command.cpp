@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "help_text.hpp"
 #include "progress.hpp"
 #include "run_arguments.hpp"
 #include "signal_cleanup.hpp"
@@ -142,6 +143,15 @@ ExitCode run(const RunOptions& options) {
 CLI::App* add_run_subcommand(CLI::App& app, RunArguments& args) {
   CLI::App* cmd = app.add_subcommand("run", "Simulate a scenario and write its CSV time series");
   add_run_options(*cmd, args);
+  cmd->footer(help_footer({
+      {"Output",
+       {"The CSV time series; on stderr a summary line at the end (steps, final position error,",
+        "largest attitude errors), a progress line on a terminal and warnings. Exit 1 if the",
+        "run diverges (the rows so far are kept), 2 for bad input (nothing written)."}},
+      examples({"tiltsim run scenarios/paper_pitch18.yaml -o run.csv --summary run.yaml",
+                "tiltsim run scenarios/hover.yaml -o rk4.csv --integrator rk4 --dt 0.0005",
+                "tiltsim run scenarios/paper_pitch18.yaml -o stiff.csv --set gains.kp_theta=2500"}),
+  }));
   return cmd;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "help_text.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/core/error.hpp"
@@ -94,16 +95,25 @@ std::vector<std::string> format_names() {
 }  // namespace
 
 CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options) {
-  CLI::App* cmd = app.add_subcommand(
-      "trim",
-      "Solve the exact tilted hover (rotor speeds and pair tilts) at an attitude; exit 1 if "
-      "there is none");
+  CLI::App* cmd =
+      app.add_subcommand("trim", "Solve the rotor speeds and pair tilts that hold an attitude");
   cmd->add_option("vehicle", options.vehicle_path, "Vehicle YAML file")->required();
   cmd->add_option("--roll-deg", options.roll_deg, "Roll [deg], in (-90, 90)")->required();
   cmd->add_option("--pitch-deg", options.pitch_deg, "Pitch [deg], in (-90, 90)")->required();
   cmd->add_option("--yaw-deg", options.yaw_deg, "Yaw [deg] (does not change the trim)");
   cmd->add_option("--format", options.format, "Output: yaml | json | text")
       ->check(CLI::IsMember(format_names()));
+  cmd->footer(help_footer({
+      {"Exit status",
+       {
+           "0  the exact tilted hover (zero force and torque) at that attitude, with its residual",
+           "1  there is none: it says why (no equilibrium, or the limit that binds) and which",
+           "   attitude nearest to the request can be held",
+           "2  bad input",
+       }},
+      examples({"tiltsim trim configs/vehicle.yaml --roll-deg 0 --pitch-deg 18",
+                "tiltsim trim configs/vehicle.yaml --roll-deg 10 --pitch-deg 12 --format json"}),
+  }));
   return cmd;
 }
 

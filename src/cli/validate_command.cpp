@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "help_text.hpp"
 #include "tiltsim/config/loader.hpp"
 
 namespace tiltsim::cli {
@@ -11,6 +12,12 @@ CLI::App* add_validate_subcommand(CLI::App& app, ValidateOptions& options) {
   CLI::App* cmd =
       app.add_subcommand("validate", "Check scenario, vehicle and gains files (exit 0 or 2)");
   cmd->add_option("files", options.paths, "YAML files")->required();
+  cmd->footer(help_footer({
+      {"Kinds",
+       {"Recognised from the keys: sim is a scenario, mass a vehicle, kp_phi gains. The same",
+        "strict readers as `tiltsim run`: each file 'ok (KIND)' or its located errors."}},
+      examples({"tiltsim validate configs/*.yaml scenarios/*.yaml"}),
+  }));
   return cmd;
 }
 

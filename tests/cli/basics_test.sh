@@ -35,8 +35,60 @@ check "tiltsim run --help documents -o and --dt" grep -q -e "--dt" "$WORK/out"
 
 expect_exit "tiltsim validate --help exits 0" 0 "$TILTSIM" validate --help
 
+# ---- examples in the help ------------------------------------------------------------------
+# Every help ends with an "Examples:" (or "Example:") section of "  $ COMMAND LINE" lines. Each
+# line is run by bash in a fresh directory holding copies of scenarios/ and configs/, with the
+# tiltsim under test first on PATH, so that they run as written and write nothing into the tree.
+mkdir "$WORK/bin" && ln -s "$TILTSIM" "$WORK/bin/tiltsim" || fatal "cannot link $WORK/bin/tiltsim"
+help_examples() { sed -n '/^Examples\{0,1\}:$/,/^$/s/^  \$ //p' "$1"; }
+run_example() { (cd "$1" && PATH="$WORK/bin:$PATH" bash -c "$2" </dev/null); }
+
+check_examples() {  # check_examples [COMMAND]: the examples of `tiltsim [COMMAND] --help`
+  local name="tiltsim${1:+ $1} --help" dir line
+  expect_exit "$name exits 0" 0 "$TILTSIM" "$@" --help
+  check "$name has an Examples section" grep -qE '^Examples?:$' "$WORK/out"
+  dir=$(mktemp -d "$WORK/examples.XXXXXX") || fatal "mktemp -d"
+  cp -R "$ROOT/scenarios" "$ROOT/configs" "$dir/" || fatal "cannot copy scenarios/ and configs/"
+  help_examples "$WORK/out" >"$dir.lines"
+  check "$name gives a tiltsim example" grep -q '^tiltsim ' "$dir.lines"
+  while IFS= read -r line; do
+    expect_exit "example of $name runs: $line" 0 run_example "$dir" "$line"
+  done <"$dir.lines"
+}
+
+"$TILTSIM" --help >"$WORK/help.txt"
+check "tiltsim --help gives two examples" [ "$(help_examples "$WORK/help.txt" | wc -l)" -eq 2 ]
+# The top-level help lists each subcommand on one line and fits a 100-column terminal.
+for cmd in run batch validate diff trim envelope; do
+  check "tiltsim --help lists $cmd on one line" grep -qE "^  $cmd +[A-Z]" "$WORK/help.txt"
+done
+check "tiltsim --help fits in 100 columns" [ "$(awk 'length > 100' "$WORK/help.txt" | wc -l)" -eq 0 ]
+check "the usage names the program tiltsim, not its path" \
+  grep -q '^Usage: tiltsim \[OPTIONS\] SUBCOMMAND$' "$WORK/help.txt"
+for cmd in "" run batch validate diff trim envelope; do
+  check_examples $cmd
+done
+check "a run example's CSV landed in its own directory" \
+  [ -n "$(find "$WORK" -path "$WORK/examples.*/run.csv" -print -quit)" ]
+
 # ---- usage errors --------------------------------------------------------------------------
 expect_exit "no subcommand exits 2" 2 "$TILTSIM"
+expect_stderr "no subcommand: says a command is missing" "tiltsim: missing a command"
+for cmd in run batch validate diff trim envelope; do
+  expect_in "no subcommand: lists $cmd" "$WORK/err" "  $cmd  "
+done
+expect_stderr "no subcommand: gives the examples" "$ tiltsim run scenarios/paper_pitch18.yaml"
+expect_stderr "no subcommand: points to a command's --help" "tiltsim COMMAND --help"
+check "no subcommand: nothing on stdout" [ ! -s "$WORK/out" ]
+for cmd in run batch validate diff trim envelope; do
+  expect_exit "tiltsim $cmd without arguments exits 2" 2 "$TILTSIM" "$cmd"
+  expect_stderr "tiltsim $cmd without arguments: its usage" "Usage: tiltsim $cmd [OPTIONS]"
+  expect_stderr "tiltsim $cmd without arguments: an example" "$ tiltsim $cmd "
+  expect_stderr "tiltsim $cmd without arguments: points to its --help" "Run 'tiltsim $cmd --help'"
+done
+check "tiltsim run without arguments: nothing on stdout" [ ! -s "$WORK/out" ]
+expect_exit "run -q without a scenario exits 2" 2 "$TILTSIM" run -q
+expect_stderr "run -q without a scenario names what is missing" "scenario is required"
 expect_exit "an unknown subcommand exits 2" 2 "$TILTSIM" fly scenarios/hover.yaml
 expect_exit "run without a scenario exits 2" 2 "$TILTSIM" run
 expect_exit "validate without files exits 2" 2 "$TILTSIM" validate
