@@ -1,17 +1,14 @@
 #!/usr/bin/env bash
 # Sweeps any scenario values (gains or not) over a Cartesian grid, in parallel, resumably.
 #
-#   scripts/sweep_gains.sh SCENARIO -o DIR [-j N] [--no-run] KEY=V1,V2,... [KEY=START:STOP:STEP ...]
+#   scripts/sweep_gains.sh SCENARIO -o DIR [-j N] [--no-run | --chunks C] KEY=V1,V2,... [KEY=START:STOP:STEP ...]
 #
 # KEY is any `tiltsim run --set` key (gains.kp_phi, vehicle.mass, sim.integrator, ...). Values are
 # a comma-separated list (commas inside [...] or {...} do not split: initial.position=[0,0,1],[0,0,2])
 # or an inclusive numeric range START:STOP:STEP (STEP > 0).
 #
 # Writes, under DIR:
-#   jobs.txt      one `tiltsim run ...` command line per run (all runs), for other executors:
-#                   parallel --sshloginfile nodes.txt -j 8 < DIR/jobs.txt          (shared filesystem)
-#                   sbatch --array=1-$(wc -l < DIR/jobs.txt) ... with
-#                   sed -n "${SLURM_ARRAY_TASK_ID}p" DIR/jobs.txt | bash
+#   jobs.txt      one `tiltsim run ...` command line per run (all runs), for other executors
 #   pending.txt   the lines of jobs.txt whose run is not complete (when this script ends)
 #   batch.txt     the runs to do when the script started, as a `tiltsim batch` jobs file
 #   runs/NAME.csv, NAME.summary.csv, NAME.yaml (effective configuration), NAME.log (stderr),
@@ -25,22 +22,33 @@
 # its next start which runs finished. A rerun skips complete runs (exit code 0, 1 or 2 recorded); a
 # failing run is recorded with its exit code and never stops the sweep.
 # --no-run: write jobs.txt and pending.txt and collect summary.csv from the complete runs; run
-# nothing (use after running jobs.txt elsewhere).
+# nothing (use after running jobs.txt or the chunks elsewhere).
+# --chunks C: as --no-run, and also split the runs to do into C `tiltsim batch` jobs files (fewer
+# when fewer runs are to do), consecutive runs in grid order, sizes differing by at most one:
+#   chunks/K.txt  chunk K (K = 1..C), a `tiltsim batch` jobs file
+#   chunks.txt    line K: the shell command that runs chunk K in one process (on -j N workers,
+#                 default 1) with `--status chunks/K.status --logs`; its exit code is the batch's
+#                 (the largest of its runs')
+#   e.g. in a Slurm array task: sed -n "${SLURM_ARRAY_TASK_ID}p" DIR/chunks.txt | bash
+#   or over ssh:                parallel --sshloginfile nodes.txt < DIR/chunks.txt
+# The chunks' status files are collected (into NAME.exit) by the next invocation, --no-run or
+# --chunks; rerun --chunks after an interrupted run of the chunks to chunk only what is left.
 # Binary: $TILTSIM, else tiltsim on PATH, else build/tiltsim.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/tiltsim_bin.sh"
 
-usage() { sed -n '2,33p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "sweep_gains: error: $*" >&2; exit 2; }
 
-scenario="" outdir="" jobs="" no_run=0
+scenario="" outdir="" jobs="" no_run=0 chunks=""
 keys=() specs=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -o) [[ $# -ge 2 ]] || die "-o needs a directory"; outdir="$2"; shift 2 ;;
     -j) [[ $# -ge 2 ]] || die "-j needs a number"; jobs="$2"; shift 2 ;;
     --no-run) no_run=1; shift ;;
+    --chunks) [[ $# -ge 2 ]] || die "--chunks needs a number"; chunks="$2"; no_run=1; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     -*) die "unknown option $1 (see --help)" ;;
     *=*) keys+=("${1%%=*}"); specs+=("${1#*=}"); shift ;;
@@ -51,6 +59,8 @@ done
 [[ -n "$outdir" ]] || die "no output directory (-o DIR)"
 [[ ${#keys[@]} -gt 0 ]] || die "nothing to sweep (give KEY=V1,V2,... or KEY=START:STOP:STEP)"
 [[ -f "$scenario" ]] || die "scenario '$scenario' not found"
+[[ -z "$chunks" || "$chunks" =~ ^[1-9][0-9]*$ ]] || die "--chunks wants a whole number >= 1 (got '$chunks')"
+if [[ -z "$jobs" && -n "$chunks" ]]; then jobs=1; fi
 [[ -z "$jobs" ]] && jobs="$(nproc 2>/dev/null || echo 1)"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || die "-j wants a whole number >= 1 (got '$jobs')"
 for k in "${keys[@]}"; do
@@ -142,16 +152,19 @@ for ((r = 0; r < total; r++)); do
   done
 done
 
-# The exit codes of the runs that `tiltsim batch` finished (DIR/batch.status, "LINE EXIT OUTPUT"
-# per run), as NAME.exit files; also those of a batch that was interrupted before it was collected.
+# The exit codes of the runs that `tiltsim batch` finished (DIR/batch.status and the chunks'
+# DIR/chunks/K.status, "LINE EXIT OUTPUT" per run), as NAME.exit files; also those of a batch that
+# was interrupted before it was collected.
 collect_status() {
-  local status="$outdir/batch.status" line code out
-  [[ -f "$status" ]] || return 0
-  while read -r line code out; do
-    [[ "$code" =~ ^[0-9]+$ && "$out" == "$outdir/runs/"*.csv ]] || continue
-    printf '%s\n' "$code" >"${out%.csv}.exit.tmp" && mv "${out%.csv}.exit.tmp" "${out%.csv}.exit"
-  done <"$status"
-  rm -f "$status"
+  local status line code out
+  for status in "$outdir/batch.status" "$outdir"/chunks/*.status; do
+    [[ -f "$status" ]] || continue
+    while read -r line code out; do
+      [[ "$code" =~ ^[0-9]+$ && "$out" == "$outdir/runs/"*.csv ]] || continue
+      printf '%s\n' "$code" >"${out%.csv}.exit.tmp" && mv "${out%.csv}.exit.tmp" "${out%.csv}.exit"
+    done <"$status"
+    rm -f "$status"
+  done
 }
 collect_status
 
@@ -196,7 +209,27 @@ mv "$outdir/jobs.txt.tmp" "$outdir/jobs.txt"
 mv "$outdir/pending.txt.tmp" "$outdir/pending.txt"
 mv "$outdir/batch.txt.tmp" "$outdir/batch.txt"
 
+# --chunks C: batch.txt cut into min(C, pending) consecutive pieces, and the command per piece.
+if [[ -n "$chunks" ]]; then
+  rm -rf "$outdir/chunks" "$outdir/chunks.txt"
+  mkdir "$outdir/chunks"
+  n_chunks=$((pending < chunks ? pending : chunks))
+  [[ $n_chunks -eq 0 ]] || awk -v n="$n_chunks" -v total="$pending" -v dir="$outdir/chunks" '
+    BEGIN { size = int(total / n); extra = total % n; k = 1; left = size + (k <= extra) }
+    { if (left == 0) { close(file); k++; left = size + (k <= extra) }
+      file = dir "/" k ".txt"; print > file; left-- }' "$outdir/batch.txt"
+  : >"$outdir/chunks.txt.tmp"
+  for ((k = 1; k <= n_chunks; k++)); do
+    q "$tiltsim"; line="$Q batch"
+    q "$outdir/chunks/$k.txt"; line+=" $Q -j $jobs -q"
+    q "$outdir/chunks/$k.status"; line+=" --status $Q --logs"
+    printf '%s\n' "$line" >>"$outdir/chunks.txt.tmp"
+  done
+  mv "$outdir/chunks.txt.tmp" "$outdir/chunks.txt"
+fi
+
 echo "sweep_gains: $total runs ($pending to do, $((total - pending)) complete) under $outdir; binary $tiltsim"
+[[ -z "$chunks" ]] || echo "sweep_gains: $n_chunks chunks of the $pending to do: $outdir/chunks.txt"
 if [[ $pending -gt 0 && $no_run -eq 0 ]]; then
   echo "sweep_gains: running $pending with tiltsim batch on $jobs workers"
   # Exit 1 or 2 when a run failed: each run's code is in batch.status, its stderr in its log; the

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/sweep_gains.sh on a small grid: row count, columns, values, failing runs recorded with
 # their exit code, resume (a rerun runs nothing; a removed run is redone; an interrupted sweep
-# keeps what finished), jobs.txt replayable, on one `tiltsim batch` worker and on two.
+# keeps what finished), jobs.txt replayable, on one `tiltsim batch` worker and on two; --chunks
+# (batch jobs files run elsewhere, collected, resumed).
 #   tests/cli/sweep_test.sh TILTSIM
 set -uo pipefail
 export TILTSIM="$1"
@@ -55,6 +56,7 @@ done
 
 D="$WORK/sweep-j2"
 S="$D/summary.csv"
+S_DIR="$D"
 cp "$S" "$WORK/summary.first"
 ok_csv="$D/runs/gains.kp_theta=2000__gains.kd_theta=100__sim.duration=1.5.csv"
 stamp="$(stat -c %Y.%N "$ok_csv")"
@@ -101,6 +103,49 @@ check "--no-run: all 6 pending" [ "$(wc -l <"$E/pending.txt")" = 6 ]
 for n in 1 2 3 4 5 6; do sed -n "${n}p" "$E/jobs.txt" | bash; done   # as a Slurm array would
 check "--no-run collects the runs done elsewhere" bash -c "'$SWEEP' '$SCENARIO' -o '$E' --no-run ${grid[*]} >/dev/null"
 check "the collected summary matches the local sweep's" cmp <(cut -d, -f1-29 "$E/summary.csv") <(cut -d, -f1-29 "$S")
+
+# --chunks: the runs as `tiltsim batch` jobs files, run one by one from another directory (as
+# Slurm array tasks or ssh hosts would), then collected by --no-run.
+C="$WORK/chunked"
+chunk_sweep() {  # DIR CHUNKS [OPTIONS...]
+  local dir="$1" n="$2"; shift 2
+  "$SWEEP" "$SCENARIO" -o "$dir" --chunks "$n" "$@" "${grid[@]}" >"$WORK/chunks.out" 2>&1
+}
+check "--chunks 4 writes the chunks" chunk_sweep "$C" 4
+check "--chunks ran nothing" [ -z "$(ls "$C/runs")" ]
+check "--chunks says how many" grep -q "4 chunks of the 6 to do: $C/chunks.txt" "$WORK/chunks.out"
+check "--chunks: four batch jobs files" [ "$(ls "$C/chunks")" = "$(printf '1.txt\n2.txt\n3.txt\n4.txt')" ]
+check "--chunks: sizes 2 2 1 1 (differ by at most one)" \
+  [ "$(for k in 1 2 3 4; do wc -l <"$C/chunks/$k.txt"; done | tr '\n' ' ')" = "2 2 1 1 " ]
+check "--chunks: together, the batch list in grid order" cmp <(cat "$C"/chunks/{1,2,3,4}.txt) "$C/batch.txt"
+check "--chunks: chunks.txt has one tiltsim batch line per chunk, one worker each" \
+  [ "$(grep -c "^'$TILTSIM' batch '$C/chunks/[1-4].txt' -j 1 -q --status '$C/chunks/[1-4].status' --logs$" "$C/chunks.txt")" = 4 ]
+run_chunk() { (cd "$WORK" && sed -n "${1}p" "$C/chunks.txt" | bash) 2>>"$WORK/chunks.err"; }
+codes=""
+for k in 1 2; do run_chunk "$k"; codes+="$? "; done
+check "chunks 1 and 2 exit 2 (two rejected runs) and 0" [ "$codes" = "2 0 " ]
+check "a chunk records its runs in its status file" [ "$(wc -l <"$C/chunks/1.status")" = 2 ]
+check "--chunks again collects the finished chunks and chunks what is left" chunk_sweep "$C" 4
+check "--chunks resumed: 2 to do" grep -q "6 runs (2 to do, 4 complete)" "$WORK/chunks.out"
+check "--chunks resumed: in 2 chunks" [ "$(wc -l <"$C/chunks.txt")" = 2 ]
+check "--chunks resumed: the collected status files are gone" [ -z "$(ls "$C"/chunks/*.status 2>/dev/null)" ]
+codes=""
+for k in 1 2; do run_chunk "$k"; codes+="$? "; done
+check "the two chunks left exit 1 (a diverged run each)" [ "$codes" = "1 1 " ]
+check "--no-run collects the chunks" bash -c "'$SWEEP' '$SCENARIO' -o '$C' --no-run ${grid[*]} >'$WORK/chunks.out'"
+check "--no-run after the chunks: all complete" grep -q ' 0 not complete' "$WORK/chunks.out"
+check "the chunked summary matches the local sweep's" cmp <(cut -d, -f1-29 "$C/summary.csv") <(cut -d, -f1-29 "$S")
+same_csvs=0
+for f in "$S_DIR"/runs/*[0-9].csv; do cmp "$f" "$C/runs/${f##*/}" && same_csvs=$((same_csvs + 1)); done
+check "every chunked CSV (4) is byte-identical to the local sweep's" [ "$same_csvs" = 4 ]
+check "--chunks with nothing to do writes no chunk" chunk_sweep "$C" 4
+check "... and an empty chunks.txt" [ ! -s "$C/chunks.txt" -a -z "$(ls "$C/chunks")" ]
+check "--chunks 10 of 6 runs: 6 chunks of one run" chunk_sweep "$WORK/chunk10" 10
+check "... six files of one line" [ "$(cat "$WORK"/chunk10/chunks/*.txt | wc -l)" = 6 -a "$(ls "$WORK/chunk10/chunks" | wc -l)" = 6 ]
+check "--chunks -j 2: two workers per chunk" chunk_sweep "$WORK/chunkj2" 2 -j 2
+check "... in chunks.txt" [ "$(grep -c -- ' -j 2 -q --status ' "$WORK/chunkj2/chunks.txt")" = 2 ]
+expect_exit "--chunks 0: usage error" 2 "$SWEEP" "$SCENARIO" -o "$WORK/x" --chunks 0 gains.kp_x=3
+expect_exit "--chunks without a number: usage error" 2 "$SWEEP" "$SCENARIO" -o "$WORK/x" --chunks
 
 # Arguments
 expect_exit "no KEY=VALUES: usage error" 2 "$SWEEP" "$SCENARIO" -o "$WORK/x"
