@@ -15,6 +15,7 @@
 #   on_exit COMMAND          run COMMAND (a function name) on exit, before WORK is removed
 #   alive PID                the process runs (not ended, not a zombie)
 #   stop_pid NAME PID        SIGTERM, up to 15 s for it to end, then SIGKILL; reaped
+#   run_waited COMMAND...    COMMAND, stopped at once when the test gets a signal
 #   now                      seconds since the epoch with nanoseconds (for timings)
 SWEEP="$ROOT/scripts/sweep_gains.sh"
 # 40 runs of the paper mission (12 s of flight, 5 ms of computation each), decimated output.
@@ -116,6 +117,27 @@ run_exit_hooks() {
   rm -rf "$WORK"
 }
 trap run_exit_hooks EXIT
+# Stopped by a signal (a CI timeout, ^C): stop the command run_waited waits for, and exit, so that
+# the EXIT trap stops the daemons.
+waited_pid=""
+on_signal() {
+  [[ -n "$waited_pid" ]] && kill -TERM "$waited_pid" 2>/dev/null
+  exit "$1"
+}
+trap 'on_signal 129' HUP
+trap 'on_signal 130' INT
+trap 'on_signal 143' TERM
+# run_waited COMMAND...: COMMAND in the background, waited for (a signal interrupts the wait at
+# once, where a foreground command would delay it until the command ended).
+run_waited() {
+  local status
+  "$@" <&0 &  # (<&0: keep stdin, which & alone would make /dev/null)
+  waited_pid=$!
+  wait "$waited_pid"
+  status=$?
+  waited_pid=""
+  return $status
+}
 
 alive() {  # PID: the process exists and has not ended (a zombie has)
   local state

@@ -94,8 +94,8 @@ check "sshd listens on 127.0.0.1:$port only ($listening)" [ "$listening" = "127.
 
 # run_parallel LIST JOBLOG: the list's lines over the two hosts, at most 300 s.
 run_parallel() {
-  (cd "$WORK/home" && HOME="$WORK/home" timeout 300 parallel --will-cite --ssh "${ssh_cmd[*]}" \
-     --sshloginfile "$H/nodes.txt" --joblog "$2" <"$1") >"$WORK/parallel.out" 2>&1
+  run_waited env HOME="$WORK/home" timeout 300 parallel --will-cite --ssh "${ssh_cmd[*]}" \
+    --sshloginfile "$H/nodes.txt" --joblog "$2" <"$1" >"$WORK/parallel.out" 2>&1
 }
 
 # --- The documented recipe: --chunks, parallel --sshloginfile, collect -------------------------
