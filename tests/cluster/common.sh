@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # What the cluster tests share (sourced by tests/cluster/slurm_test.sh and ssh_test.sh, after
 # tests/support/lib.sh). It gives:
 #   parse_args "$@"          TILTSIM [--require] [--measure]: sets TILTSIM (absolute), REQUIRE, MEASURE
