@@ -4,9 +4,10 @@
 #   scripts/install_deps.sh --ci   also what .ci/run needs: clang++ and libFuzzer (the
 #                                  reproducibility check's clang builds and scripts/dev/fuzz.sh),
 #                                  clang-format-14 (scripts/dev/check_format.sh)
-#   scripts/install_deps.sh --cluster  also what tests/cluster/ needs: a single-node Slurm (slurm-wlm,
-#                                  munge) and an sshd (openssh-server); the tests start their own
-#                                  daemons on localhost and stop them
+#   scripts/install_deps.sh --cluster  also what tests/cluster/ needs: a single-node Slurm
+#                                  (slurm-wlm, munge), an sshd (openssh-server), ss and ps
+#                                  (iproute2, procps); the tests start their own daemons on
+#                                  localhost and stop them
 # Runs apt-get as root, or through sudo. Safe to run again: does nothing when all are present.
 # `--bench` adds the optional tools of scripts/dev/bench.sh.
 set -euo pipefail
@@ -17,7 +18,7 @@ packages=(
   python3-matplotlib parallel bsdutils   # plots, sweeps (GNU parallel), script(1) for the tty test
 )
 ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14)
-cluster_packages=(slurm-wlm munge openssh-server)
+cluster_packages=(slurm-wlm munge openssh-server iproute2 procps)  # iproute2, procps: ss, ps
 # Optional: what scripts/dev/bench.sh needs (Google Benchmark, hyperfine, GNU time), with --bench.
 optional_bench=(libbenchmark-dev hyperfine time)
 if [[ ${1:-} == --ci ]]; then

@@ -18,7 +18,7 @@ source "$(dirname "$0")/../support/lib.sh"
 source "$(dirname "$0")/common.sh"
 parse_args "$@"
 need_root_and_packages "installs slurm-wlm and munge, runs munged, slurmctld and slurmd" \
-  slurm-wlm munge
+  slurm-wlm munge iproute2 procps
 t_start=$(now)
 
 # --- The cluster -------------------------------------------------------------------------------

@@ -15,7 +15,7 @@ set -uo pipefail
 source "$(dirname "$0")/../support/lib.sh"
 source "$(dirname "$0")/common.sh"
 parse_args "$@"
-need_root_and_packages "installs openssh-server, runs sshd" openssh-server
+need_root_and_packages "installs openssh-server, runs sshd" openssh-server iproute2 procps
 command -v parallel >/dev/null || skip "needs GNU parallel (scripts/install_deps.sh)"
 t_start=$(now)
 
