@@ -65,7 +65,8 @@ ReturnToService=2
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
-unset SLURM_JOB_ID SLURM_ARRAY_JOB_ID SLURM_ARRAY_TASK_ID
+# Run inside a Slurm job, the test still talks to its own cluster only.
+for v in $(compgen -e); do [[ "$v" == SLURM_* && "$v" != SLURM_CONF ]] && unset "$v"; done
 
 munged_pid="" ctld_pid="" slurmd_pid=""
 stop_cluster() {
