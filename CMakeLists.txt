@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(tiltsim VERSION 0.1.0 LANGUAGES CXX)
+project(tiltsim VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +17,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+include(GNUInstallDirs)
 
 # Warnings, and the floating-point rules that keep results reproducible: no fused multiply-add
 # contraction, never fast-math. Linked privately so nothing leaks into dependents' flags.
@@ -89,10 +90,23 @@ add_library(tiltsim_core STATIC
   src/config/yaml_reader.cpp
 )
 add_library(tiltsim::core ALIAS tiltsim_core)
-# Public headers under include/tiltsim/<subsystem>/; private ones beside their sources in src/.
-target_include_directories(tiltsim_core PUBLIC include PRIVATE src)
-# yaml-cpp and fmt are private: no public header includes them.
-target_link_libraries(tiltsim_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt tiltsim_options)
+set_target_properties(tiltsim_core PROPERTIES EXPORT_NAME core)  # tiltsim::core when installed too
+target_compile_features(tiltsim_core PUBLIC cxx_std_17)
+# The version header is generated from project(VERSION) above, the version's one source.
+configure_file(include/tiltsim/core/version.hpp.in
+               ${PROJECT_BINARY_DIR}/include/tiltsim/core/version.hpp @ONLY)
+# Public headers under include/tiltsim/<subsystem>/ (and the generated one in the build tree);
+# private ones beside their sources in src/, seen by the build only.
+target_include_directories(tiltsim_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+# yaml-cpp and fmt are private: no public header includes them (the static library still needs
+# them at link time; cmake/tiltsimConfig.cmake.in finds them for an installed package). The
+# warning and floating-point flags are for this build only, never exported.
+target_link_libraries(tiltsim_core PUBLIC Eigen3::Eigen
+                                   PRIVATE yaml-cpp fmt::fmt $<BUILD_INTERFACE:tiltsim_options>)
 if(TILTSIM_SANITIZE OR TILTSIM_FUZZ)
   target_link_options(tiltsim_core INTERFACE -fsanitize=address,undefined)
 endif()

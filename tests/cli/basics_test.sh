@@ -28,7 +28,10 @@ expect_exit "tiltsim --help exits 0" 0 "$TILTSIM" --help
 check "tiltsim --help lists the subcommands" grep -q "validate" "$WORK/out"
 
 expect_exit "tiltsim --version exits 0" 0 "$TILTSIM" --version
-check "tiltsim --version prints 'tiltsim 0.1.0'" [ "$(cat "$WORK/out")" = "tiltsim 0.1.0" ]
+# The version's one source: project(tiltsim VERSION ...) in CMakeLists.txt.
+VERSION=$(sed -n 's/^project(tiltsim VERSION \([0-9.]*\).*/\1/p' "$ROOT/CMakeLists.txt")
+check "tiltsim --version prints 'tiltsim $VERSION' (CMakeLists.txt's project version)" \
+  [ -n "$VERSION" ] && [ "$(cat "$WORK/out")" = "tiltsim $VERSION" ]
 
 expect_exit "tiltsim run --help exits 0" 0 "$TILTSIM" run --help
 check "tiltsim run --help documents -o and --dt" grep -q -e "--dt" "$WORK/out"
