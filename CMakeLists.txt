@@ -126,6 +126,10 @@ add_executable(tiltsim
 )
 target_link_libraries(tiltsim PRIVATE tiltsim_core CLI11::CLI11 fmt::fmt tiltsim_options)
 
+# Installation (cmake --install) and the CMake package (find_package(tiltsim)):
+# cmake/install.cmake.
+include(cmake/install.cmake)
+
 if(TILTSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
