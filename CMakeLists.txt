@@ -126,9 +126,10 @@ add_executable(tiltsim
 )
 target_link_libraries(tiltsim PRIVATE tiltsim_core CLI11::CLI11 fmt::fmt tiltsim_options)
 
-# Installation (cmake --install) and the CMake package (find_package(tiltsim)):
-# cmake/install.cmake.
+# Installation (cmake --install), the CMake package (find_package(tiltsim)) and the Debian
+# package (cpack -G DEB): cmake/install.cmake, cmake/packaging.cmake.
 include(cmake/install.cmake)
+include(cmake/packaging.cmake)
 
 if(TILTSIM_BUILD_TESTS)
   enable_testing()

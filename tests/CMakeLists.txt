@@ -113,9 +113,14 @@ add_subdirectory(bad_inputs)
 add_subdirectory(integrity)
 
 # Installation and packaging (tests/install/): `cmake --install` into a temporary prefix and the
-# consumer example built against it; the bash completion against every subcommand's --help.
+# consumer example built against it; the Debian packages (cpack -G DEB, extracted with
+# dpkg-deb -x, never installed); the bash completion against every subcommand's --help.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
          $<TARGET_FILE:tiltsim> ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
+         $<TARGET_FILE:tiltsim> ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(deb PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME completion COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/completion_test.sh
          $<TARGET_FILE:tiltsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
