@@ -1,5 +1,6 @@
 # Sourced by the scripts: find_tiltsim prints the tiltsim binary to use, as an absolute path:
-# $TILTSIM if set, else `tiltsim` on PATH, else the one the Quick start builds (build/tiltsim).
+# $TILTSIM if set, else `tiltsim` on PATH (an installed one: docs/install.md), else the one the
+# Quick start builds (build/tiltsim).
 find_tiltsim() {
   local root candidate
   root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
