@@ -38,22 +38,29 @@ install(FILES README.md LICENSE DESTINATION ${TILTSIM_DATA_DIR} COMPONENT runtim
 install(FILES packaging/bash_completion/tiltsim
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions COMPONENT runtime)
 
-# The man page, from `tiltsim --help` and `tiltsim --version` (help2man, Debian package help2man)
-# plus packaging/tiltsim.h2m; built only when help2man is found. tiltsim runs from PATH so
-# that its usage line names `tiltsim`, not the build directory.
+# The man page, from `tiltsim --help` and `tiltsim --version` (help2man, Debian package help2man),
+# packaging/tiltsim.h2m and a SUBCOMMANDS section with every `tiltsim SUB --help`
+# (packaging/man_subcommands.sh); built only when help2man is found. tiltsim runs from PATH so
+# that its usage lines name `tiltsim`, not the build directory.
 find_program(TILTSIM_HELP2MAN help2man)
 if(TILTSIM_HELP2MAN)
   set(TILTSIM_MAN_PAGE ${PROJECT_BINARY_DIR}/man/tiltsim.1)
+  set(TILTSIM_MAN_PATH "PATH=$<TARGET_FILE_DIR:tiltsim>:$ENV{PATH}")
   add_custom_command(
     OUTPUT ${TILTSIM_MAN_PAGE}.gz
     COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
-    COMMAND ${CMAKE_COMMAND} -E env "PATH=$<TARGET_FILE_DIR:tiltsim>:$ENV{PATH}"
+    COMMAND ${CMAKE_COMMAND} -E env ${TILTSIM_MAN_PATH} bash
+            ${PROJECT_SOURCE_DIR}/packaging/man_subcommands.sh tiltsim
+            ${PROJECT_BINARY_DIR}/man/subcommands.h2m
+    COMMAND ${CMAKE_COMMAND} -E env ${TILTSIM_MAN_PATH}
             ${TILTSIM_HELP2MAN} --no-info --section=1
             "--name=batch simulator of a tilting-rotor quadcopter"
+            --include=${PROJECT_BINARY_DIR}/man/subcommands.h2m
             --include=${PROJECT_SOURCE_DIR}/packaging/tiltsim.h2m --output=${TILTSIM_MAN_PAGE}
             tiltsim
     COMMAND gzip -9nf ${TILTSIM_MAN_PAGE}
     DEPENDS tiltsim ${PROJECT_SOURCE_DIR}/packaging/tiltsim.h2m
+            ${PROJECT_SOURCE_DIR}/packaging/man_subcommands.sh
     COMMENT "Generating the man page man/tiltsim.1.gz (help2man)"
     VERBATIM)
   add_custom_target(tiltsim_man ALL DEPENDS ${TILTSIM_MAN_PAGE}.gz)

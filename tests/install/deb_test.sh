@@ -56,6 +56,8 @@ MAN=$ROOT_FS/usr/share/man/man1/tiltsim.1.gz
 check "the packages install the man page /usr/share/man/man1/tiltsim.1.gz" [ -f "$MAN" ]
 check "the man page is tiltsim(1), from its --help" \
   bash -c 'zcat "$1" | grep -q "^\.TH TILTSIM \"1\"" && zcat "$1" | grep -q "validate"' _ "$MAN"
+check "the man page has every subcommand's --help (SUBCOMMANDS)" \
+  bash -c 'zcat "$1" | grep -q "^\.SS \"tiltsim envelope\"" && zcat "$1" | grep -qF "\-\-dump\-config"' _ "$MAN"
 check_installed_run "$ROOT_FS/usr"
 check_consumer "$ROOT_FS/usr" "$CXX"
 finish
