@@ -8,7 +8,12 @@ out=$2
 roff() { sed -e 's/\\/\\e/g' -e 's/-/\\-/g' -e "s/^\([.']\)/\\\\\&\1/"; }  # text as roff, verbatim
 {
   echo "[SUBCOMMANDS]"
-  for sub in $("$tiltsim" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [^ ]/ { print $1 }'); do
+  # The names in the Subcommands: section, which ends at a blank or unindented line.
+  subs=$("$tiltsim" --help | awk '/^Subcommands:/ { on = 1; next }
+    on && ($0 == "" || /^[^ ]/) { on = 0 }
+    on && /^  [^ ]/ { print $1 }')
+  [[ -n $subs ]] || { echo "$0: no subcommands in $tiltsim --help" >&2; exit 1; }
+  for sub in $subs; do
     echo ".SS \"tiltsim $sub\""
     echo ".nf"
     "$tiltsim" "$sub" --help | roff
