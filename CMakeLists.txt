@@ -80,12 +80,12 @@ add_library(tiltsim_core STATIC
   src/io/run_summary.cpp
   src/io/timeseries.cpp
   # config/
-  src/config/checks.cpp
   src/config/input_guard.cpp
   src/config/loader.cpp
   src/config/model_keys.cpp
   src/config/overrides.cpp
   src/config/scenario_document.cpp
+  src/config/section_reader.cpp
   src/config/yaml_reader.cpp
 )
 add_library(tiltsim::core ALIAS tiltsim_core)

@@ -6,9 +6,10 @@
 #include <filesystem>
 #include <functional>
 
-#include "config/checks.hpp"
+#include "config/key_tables.hpp"
 #include "config/model_keys.hpp"
 #include "config/scenario_document.hpp"
+#include "config/section_reader.hpp"
 #include "config/yaml_reader.hpp"
 #include "tiltsim/config/overrides.hpp"
 #include "tiltsim/core/error.hpp"
@@ -20,33 +21,25 @@
 namespace tiltsim {
 namespace {
 
-// ---- value checks (the shared ones are in checks.hpp) --------------------------------------
+using config::SectionReader;
 
-// Checks that `t` (read from `v`) is >= 0 and after `previous`.
-double schedule_time(const YamlValue& v, const double* previous) {
-  const double t = v.as_double();
-  if (t < 0.0) v.fail(fmt::format("must be >= 0 (got {})", t));
+// ---- value checks (the key tables, key_tables.hpp, hold the rest) ---------------------------
+
+// `t` (read from `v` as `spec`, >= 0) after `previous`.
+double schedule_time(const YamlValue& v, const config::KeySpec& spec, const double* previous) {
+  const double t = config::read_number(v, spec);
   if (previous != nullptr && !(t > *previous)) {
     v.fail(fmt::format("times must be strictly increasing (got {} after {})", t, *previous));
   }
   return t;
 }
 
-// A hover-attitude reference angle: |angle| < 90 deg, where the Theorem 1-2 hover exists.
-double hover_angle(const YamlValue& v) {
-  const double deg = v.as_double();
-  if (!(std::abs(deg) < kAttitudeDomainDeg)) {
-    v.fail(fmt::format("must lie in (-{1}, {1}) degrees (got {0})", deg, kAttitudeDomainDeg));
-  }
-  return deg_to_rad(deg);
-}
-
 // ---- sub-files -----------------------------------------------------------------------------
 
 // The `key` section of the scenario: the one an override resolved, else the inline map or the file
 // the entry names (scenario_document.hpp). Takes the key from `m` either way.
-YamlValue section(const ScenarioDocument& doc, MapReader& m, const std::string& key) {
-  const YamlValue entry = m.required(key);
+YamlValue section(const ScenarioDocument& doc, SectionReader& m, const std::string& key) {
+  const YamlValue entry = m.take(key);
   const std::optional<YamlValue>& resolved = key == "vehicle" ? doc.vehicle : doc.gains;
   return resolved ? *resolved : load_section(entry, doc.root.file);
 }
@@ -54,23 +47,23 @@ YamlValue section(const ScenarioDocument& doc, MapReader& m, const std::string& 
 // ---- sections ------------------------------------------------------------------------------
 
 Vehicle read_vehicle(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kVehicleSection);
   Vehicle v;
-  v.mass = positive(m.required("mass"));
-  v.gravity = positive(m.required("gravity"));
-  v.arm_length = positive(m.required("arm_length"));
-  v.inertia = positive3(m.required("inertia"));
-  v.thrust_coefficient = positive(m.required("thrust_coefficient"));
-  v.torque_coefficient = non_negative(m.required("torque_coefficient"));
-  if (m.has("linear_drag")) v.linear_drag = non_negative3(m.optional("linear_drag"));
-  if (m.has("angular_drag")) v.angular_drag = non_negative3(m.optional("angular_drag"));
+  v.mass = m.number("mass");
+  v.gravity = m.number("gravity");
+  v.arm_length = m.number("arm_length");
+  v.inertia = m.vector3("inertia");
+  v.thrust_coefficient = m.number("thrust_coefficient");
+  v.torque_coefficient = m.number("torque_coefficient");
+  if (m.has("linear_drag")) v.linear_drag = m.vector3("linear_drag");
+  if (m.has("angular_drag")) v.angular_drag = m.vector3("angular_drag");
   read_actuator_keys(m, v.actuators);
   m.finish();
   return v;
 }
 
 Gains read_gains(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kGainsSection);
   Gains g;
   const std::pair<const char*, double*> fields[] = {
       {"kp_x", &g.kp_x},
@@ -90,125 +83,96 @@ Gains read_gains(const YamlValue& value) {
       {"kp_theta_h", &g.kp_theta_h},
       {"kd_theta_h", &g.kd_theta_h},
   };
-  for (const auto& [key, field] : fields) *field = non_negative(m.required(key));
-  const YamlValue limit = m.required("max_attitude_correction_deg");
-  const double limit_deg = limit.as_double();
-  if (!(limit_deg > 0.0 && limit_deg < kAttitudeDomainDeg)) {
-    limit.fail(fmt::format("must lie in (0, {}) degrees (got {})", kAttitudeDomainDeg, limit_deg));
-  }
-  g.max_attitude_correction = deg_to_rad(limit_deg);
+  for (const auto& [key, field] : fields) *field = m.number(key);
+  g.max_attitude_correction = deg_to_rad(m.number("max_attitude_correction_deg"));
   m.finish();
   return g;
 }
 
 HoverMode read_controller(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kControllerSection);
   HoverMode mode = HoverMode::kTheorem;
-  if (m.has("hover")) {
-    const YamlValue v = m.optional("hover");
-    const auto parsed = hover_mode_from_name(v.as_string());
-    if (!parsed) {
-      v.fail(fmt::format("unknown hover mode '{}' (expected: {})", v.as_string(),
-                         enum_name_list(kHoverModeNames)));
-    }
-    mode = *parsed;
-  }
+  if (m.has("hover")) mode = m.enumerator("hover", kHoverModeNames);
   m.finish();
   return mode;
 }
 
 // sim.abort (divergence.hpp); each key optional, defaulting to AbortLimits'.
 AbortLimits read_abort(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kAbortSection);
   AbortLimits a = scenario_abort_defaults();
-  if (m.has("max_tilt_deg")) {
-    const YamlValue v = m.optional("max_tilt_deg");
-    a.max_tilt_deg = v.as_double();
-    if (!(a.max_tilt_deg > 0.0 && a.max_tilt_deg <= 180.0)) {
-      v.fail(fmt::format("must lie in (0, 180] degrees (got {})", a.max_tilt_deg));
-    }
-  }
-  if (m.has("max_rate")) a.max_rate = positive(m.optional("max_rate"));
-  if (m.has("min_altitude")) a.min_altitude = m.optional("min_altitude").as_double();
+  if (m.has("max_tilt_deg")) a.max_tilt_deg = m.number("max_tilt_deg");
+  if (m.has("max_rate")) a.max_rate = m.number("max_rate");
+  if (m.has("min_altitude")) a.min_altitude = m.number("min_altitude");
   m.finish();
   return a;
 }
 
 SimSettings read_sim(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kSimSection);
   SimSettings s;
-  const YamlValue dt = m.required("dt");
-  s.dt = positive(dt);
-  const YamlValue duration = m.required("duration");
-  s.duration = positive(duration);
+  const YamlValue dt = m.take("dt");
+  s.dt = config::read_number(dt, m.spec("dt"));
+  const YamlValue duration = m.take("duration");
+  s.duration = config::read_number(duration, m.spec("duration"));
   if (s.dt > s.duration)
     dt.fail(fmt::format("must not exceed sim.duration ({} > {})", s.dt, s.duration));
   if (TimeGrid::steps_for(s.dt, s.duration) < 0) {
     duration.fail(fmt::format("must be a whole number of steps of sim.dt (got {} / {} = {})",
                               s.duration, s.dt, s.duration / s.dt));
   }
-  if (m.has("integrator")) {
-    const YamlValue v = m.optional("integrator");
-    const auto parsed = integrator_from_name(v.as_string());
-    if (!parsed) {
-      v.fail(fmt::format("unknown integrator '{}' (expected: {})", v.as_string(),
-                         enum_name_list(kIntegratorNames)));
-    }
-    s.integrator = *parsed;
-  }
+  if (m.has("integrator")) s.integrator = m.enumerator("integrator", kIntegratorNames);
   read_sim_model_keys(m, s);
-  s.abort = m.has("abort") ? read_abort(m.optional("abort")) : scenario_abort_defaults();
+  s.abort = m.has("abort") ? read_abort(m.take("abort")) : scenario_abort_defaults();
   m.finish();
   return s;
 }
 
 OutputSettings read_output(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kOutputSection);
   OutputSettings o;
-  if (m.has("every")) {
-    const YamlValue v = m.optional("every");
-    o.every = v.as_long();
-    if (o.every < 1) v.fail(fmt::format("must be >= 1 (got {})", o.every));
-  }
+  if (m.has("every")) o.every = m.whole_number("every");
   m.finish();
   return o;
 }
 
 State read_initial(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kInitialSection);
   State s;
-  if (m.has("position")) s.p_WB = m.optional("position").as_vector3();
-  if (m.has("velocity")) s.v_WB = m.optional("velocity").as_vector3();
+  if (m.has("position")) s.p_WB = m.vector3("position");
+  if (m.has("velocity")) s.v_WB = m.vector3("velocity");
   if (m.has("attitude_deg")) {
-    const Eigen::Vector3d deg = m.optional("attitude_deg").as_vector3();
+    const Eigen::Vector3d deg = m.vector3("attitude_deg");
     s.q_WB = quaternion_from_euler({deg_to_rad(deg[0]), deg_to_rad(deg[1]), deg_to_rad(deg[2])});
   }
-  if (m.has("body_rates")) s.w_WB_B = m.optional("body_rates").as_vector3();
+  if (m.has("body_rates")) s.w_WB_B = m.vector3("body_rates");
   read_initial_actuator_keys(m, s.actuators);
   m.finish();
   return s;
 }
 
 Reference read_reference(const YamlValue& value) {
-  MapReader m(value);
+  SectionReader m(value, config::kReferenceSection);
   std::vector<Waypoint> waypoints;
-  for (const YamlValue& item : m.required("waypoints").as_sequence()) {
-    MapReader w(item);
+  for (const YamlValue& item : m.maps("waypoints")) {
+    SectionReader w(item, config::kWaypointSection);
     Waypoint wp;
-    wp.t = schedule_time(w.required("t"), waypoints.empty() ? nullptr : &waypoints.back().t);
-    wp.position = w.required("position").as_vector3();
+    wp.t =
+        schedule_time(w.take("t"), w.spec("t"), waypoints.empty() ? nullptr : &waypoints.back().t);
+    wp.position = w.vector3("position");
     w.finish();
     waypoints.push_back(wp);
   }
   std::vector<AttitudeKey> attitude;
   if (m.has("attitude")) {
-    for (const YamlValue& item : m.optional("attitude").as_sequence()) {
-      MapReader a(item);
+    for (const YamlValue& item : m.maps("attitude")) {
+      SectionReader a(item, config::kAttitudeKeySection);
       AttitudeKey key;
-      key.t = schedule_time(a.required("t"), attitude.empty() ? nullptr : &attitude.back().t);
-      if (a.has("roll_deg")) key.attitude.roll = hover_angle(a.optional("roll_deg"));
-      if (a.has("pitch_deg")) key.attitude.pitch = hover_angle(a.optional("pitch_deg"));
-      if (a.has("yaw_deg")) key.attitude.yaw = deg_to_rad(a.optional("yaw_deg").as_double());
+      key.t =
+          schedule_time(a.take("t"), a.spec("t"), attitude.empty() ? nullptr : &attitude.back().t);
+      if (a.has("roll_deg")) key.attitude.roll = deg_to_rad(a.number("roll_deg"));
+      if (a.has("pitch_deg")) key.attitude.pitch = deg_to_rad(a.number("pitch_deg"));
+      if (a.has("yaw_deg")) key.attitude.yaw = deg_to_rad(a.number("yaw_deg"));
       a.finish();
       attitude.push_back(key);
     }
@@ -238,14 +202,15 @@ void check_trim_schedule(const Vehicle& vehicle, const Reference& reference,
 OpenLoop read_open_loop(const YamlValue& value) {
   OpenLoop open_loop;
   for (const YamlValue& item : value.as_sequence()) {
-    MapReader e(item);
+    SectionReader e(item, config::kOpenLoopSection);
     OpenLoopKey key;
-    const YamlValue t = e.required("t");
-    key.t = schedule_time(t, open_loop.schedule.empty() ? nullptr : &open_loop.schedule.back().t);
+    const YamlValue t = e.take("t");
+    key.t = schedule_time(t, e.spec("t"),
+                          open_loop.schedule.empty() ? nullptr : &open_loop.schedule.back().t);
     if (open_loop.schedule.empty() && key.t != 0.0)
       t.fail(fmt::format("the first entry must be at t = 0 (got {})", key.t));
-    key.command.rotor_speeds = rotor_speeds(e.required("rotor_speeds"));
-    key.command.tilts = tilts_from_degrees(e.required("tilt_deg"));
+    key.command.rotor_speeds = e.vector4("rotor_speeds");
+    key.command.tilts = tilts_to_radians(e.vector4("tilt_deg"));
     e.finish();
     open_loop.schedule.push_back(key);
   }
@@ -254,42 +219,42 @@ OpenLoop read_open_loop(const YamlValue& value) {
 
 Scenario read_scenario_tree(const ScenarioDocument& doc) {
   const YamlValue& root = doc.root;
-  MapReader m(root);
+  SectionReader m(root, config::kScenarioSection);
   Scenario s;
   s.name = std::filesystem::path(root.file).stem().string();
   s.vehicle = read_vehicle(section(doc, m, "vehicle"));
-  s.sim = read_sim(m.required("sim"));
-  if (m.has("output")) s.output = read_output(m.optional("output"));
+  s.sim = read_sim(m.take("sim"));
+  if (m.has("output")) s.output = read_output(m.take("output"));
   if (m.has("initial")) {
-    const YamlValue initial = m.optional("initial");
+    const YamlValue initial = m.take("initial");
     s.initial = read_initial(initial);
     check_initial_above_ground(initial, s);
   }
   // A start outside sim.abort would stop the run at its first step: it is bad input.
   if (const auto failure = divergence(s.initial, 0.0, s.sim.abort)) {
-    (m.has("initial") ? m.optional("initial") : root)
+    (m.has("initial") ? m.take("initial") : root)
         .fail(fmt::format("the initial state is outside sim.abort: {}", describe(*failure)));
   }
 
   const bool has_open_loop = m.has("open_loop");
-  for (const char* closed_key : {"gains", "reference", "controller"}) {
+  for (const std::string_view closed_key : config::kClosedLoopOnly) {
     if (has_open_loop && m.has(closed_key)) {
-      m.optional(closed_key)
+      m.take(closed_key)
           .fail(
               "not allowed together with open_loop (a scenario is closed "
               "loop with gains and reference, or open loop)");
     }
   }
   if (has_open_loop) {
-    s.control = read_open_loop(m.optional("open_loop"));
+    s.control = read_open_loop(m.take("open_loop"));
   } else {
     if (!m.has("reference") && !m.has("gains")) {
       root.fail("missing required key: 'reference' and 'gains' (closed loop) or 'open_loop'");
     }
     ClosedLoop c;
     c.gains = read_gains(section(doc, m, "gains"));
-    if (m.has("controller")) c.hover = read_controller(m.optional("controller"));
-    const YamlValue reference = m.required("reference");
+    if (m.has("controller")) c.hover = read_controller(m.take("controller"));
+    const YamlValue reference = m.take("reference");
     c.reference = read_reference(reference);
     if (c.hover == HoverMode::kTrim) check_trim_schedule(s.vehicle, c.reference, reference);
     s.control = std::move(c);
