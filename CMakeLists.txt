@@ -85,6 +85,7 @@ add_library(tiltsim_core STATIC
   src/config/model_keys.cpp
   src/config/overrides.cpp
   src/config/scenario_document.cpp
+  src/config/schema.cpp
   src/config/section_reader.cpp
   src/config/yaml_reader.cpp
 )
@@ -106,6 +107,7 @@ add_executable(tiltsim
   src/cli/progress.cpp
   src/cli/run_arguments.cpp
   src/cli/run_command.cpp
+  src/cli/schema_command.cpp
   src/cli/signal_cleanup.cpp
   src/cli/trim_command.cpp
   src/cli/validate_command.cpp

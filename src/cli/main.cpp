@@ -11,6 +11,7 @@
 #include "exit_code.hpp"
 #include "run_arguments.hpp"
 #include "run_command.hpp"
+#include "schema_command.hpp"
 #include "tiltsim/core/version.hpp"
 #include "trim_command.hpp"
 #include "validate_command.hpp"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
   CLI::App* trim_cmd = cli::add_trim_subcommand(app, trim);
   cli::EnvelopeOptions envelope;
   CLI::App* envelope_cmd = cli::add_envelope_subcommand(app, envelope);
+  cli::SchemaOptions schema;
+  CLI::App* schema_cmd = cli::add_schema_subcommand(app, schema);
 
   try {
     app.parse(argc, argv);
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (*diff_cmd) return cli::diff_command(diff);
     if (*trim_cmd) return cli::trim_command(trim);
     if (*envelope_cmd) return cli::envelope_command(envelope);
+    if (*schema_cmd) return cli::schema_command(schema);
     throw std::logic_error("no command was parsed");  // require_subcommand(1) makes one
   }));
 }
