@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/gains.schema.json
 # Gains of the paper's PD controller (Sec. III), named after its symbols. Attitude gains turn an
 # angle error into a rotor-speed deviation; see docs/model.md, "Choosing the gains", for the
 # closed-loop frequencies they give with configs/vehicle.yaml.

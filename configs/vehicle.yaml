@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/vehicle.schema.json
 # Vehicle parameters of the tilting-rotor quadcopter. The paper (Nemati & Kumar) gives no numbers;
 # these are the widely used values of a small quadrotor identified by T. Bresciani, "Modelling,
 # Identification and Control of a Quadrotor Helicopter", MSc thesis, Lund University, 2008, as

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/vehicle.schema.json
 # configs/vehicle.yaml's quadrotor (Luukkonen 2011, Table 1) with real actuators: rotor-speed and
 # tilt limits, motor and servo lags, a servo slew-rate limit and the rotors' inertia
 # (docs/model.md, "Actuators" and "Gyroscopic terms").

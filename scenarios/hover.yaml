@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
 # Level hover at 1 m (Sec. II-A, Eq. (6)-(7)): the controller holds position and a level attitude.
 vehicle: ../configs/vehicle.yaml
 gains: ../configs/gains.yaml

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
 # Open loop: rotor speeds and tilts are scheduled, no controller. Equal speeds above the level-hover
 # speed w_h = sqrt(m g / (4 Kf)) = 620.61 rad/s (Eq. (7)) climb, equal to it coast, below it sink;
 # with no tilt and equal speeds the attitude stays level. Each entry holds until the next.

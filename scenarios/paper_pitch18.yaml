@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
 # The paper's simulation (Sec. IV, Fig. 4-7): start at (0.1, 0.05, 0), vertical take-off to 1 m,
 # then horizontal flight to (6.5, 0.3, 1). Pitch reference 0 deg until t = 1 s, ramping linearly to
 # 18 deg at t = 4 s and held; roll reference 0. Forward Euler, as in the paper.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
 # The paper mission of scenarios/paper_pitch18.yaml with real actuators (configs/vehicle_actuated.yaml:
 # limits, motor and servo lags, slew rate, rotor inertia). The rotors start at rest, so the vehicle
 # waits on the ground (sim.ground, the default) while they spin up.

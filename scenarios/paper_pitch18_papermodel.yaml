@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
 # The paper mission of scenarios/paper_pitch18.yaml flown with the paper's own equations of motion
 # (sim.model: paper, Eq. (8)-(9) as in docs/model.md) instead of the rigid body.
 # The paper's simulation (Sec. IV, Fig. 4-7): start at (0.1, 0.05, 0), vertical take-off to 1 m,

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
 # Theorem 1's case: hovering in place at a roll of 10 deg with the pair 1-3 tilted in parallel by
 # theta_1 = 2 phi = 20 deg (theta_3 = -theta_1). The roll reference ramps from 0 to 10 deg between
 # t = 1 s and t = 3 s; the position reference stays at (0, 0, 1).

@@ -12,6 +12,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev catch2
   python3-matplotlib parallel bsdutils   # plots, sweeps (GNU parallel), script(1) for the tty test
+  python3-jsonschema python3-yaml        # the schema test (tests/schema)
 )
 ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14)
 # Optional: what scripts/dev/bench.sh needs (Google Benchmark, hyperfine, GNU time), with --bench.

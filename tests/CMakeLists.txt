@@ -111,3 +111,10 @@ add_test(NAME cli_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_test.sh $<
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_subdirectory(bad_inputs)
 add_subdirectory(integrity)
+
+# The JSON Schemas (schemas/, `tiltsim schema`): committed = generated, shipped files validate,
+# bad-input cases about keys, types and ranges fail (python3-jsonschema; skipped without it).
+add_test(NAME schema COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/schema_test.py
+                             $<TARGET_FILE:tiltsim> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(schema PROPERTIES SKIP_RETURN_CODE 77)
