@@ -6,6 +6,7 @@ add_executable(tiltsim_tests
   support/test_support.hpp
   support/model_test_support.hpp
   unit/config/test_input_guard.cpp
+  unit/config/test_key_tables.cpp
   unit/config/test_loader.cpp
   unit/config/test_loader_text.cpp
   unit/config/test_model_keys.cpp
