@@ -136,7 +136,8 @@ TEST_CASE("override errors name the argument, with the loader's key path and pro
 
 TEST_CASE("an error elsewhere keeps its file position and names the overrides of that section") {
   const std::string e = error_of([] { tiltsim::load_scenario(kPaper, sets({"sim.dt=0.0007"})); });
-  CHECK(e.rfind(kPaper + ":7:", 0) == 0);
+  // Line 8 of scenarios/paper_pitch18.yaml holds sim (line 1 is the yaml-language-server line).
+  CHECK(e.rfind(kPaper + ":8:", 0) == 0);
   CHECK(e.find("sim.duration: must be a whole number of steps of sim.dt") != std::string::npos);
   const std::string suffix = " (with --set sim.dt=0.0007)";
   REQUIRE(e.size() > suffix.size());
