@@ -81,12 +81,13 @@ add_library(tiltsim_core STATIC
   src/io/run_summary.cpp
   src/io/timeseries.cpp
   # config/
-  src/config/checks.cpp
   src/config/input_guard.cpp
   src/config/loader.cpp
   src/config/model_keys.cpp
   src/config/overrides.cpp
   src/config/scenario_document.cpp
+  src/config/schema.cpp
+  src/config/section_reader.cpp
   src/config/yaml_reader.cpp
 )
 add_library(tiltsim::core ALIAS tiltsim_core)
@@ -121,6 +122,7 @@ add_executable(tiltsim
   src/cli/progress.cpp
   src/cli/run_arguments.cpp
   src/cli/run_command.cpp
+  src/cli/schema_command.cpp
   src/cli/signal_cleanup.cpp
   src/cli/trim_command.cpp
   src/cli/validate_command.cpp

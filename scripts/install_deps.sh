@@ -17,6 +17,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev catch2
   python3-matplotlib parallel bsdutils   # plots, sweeps (GNU parallel), script(1) for the tty test
   help2man dpkg-dev                      # the man page; cpack -G DEB's Depends (dpkg-shlibdeps)
+  python3-jsonschema python3-yaml        # the schema test (tests/schema)
 )
 ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14)
 cluster_packages=(slurm-wlm munge openssh-server iproute2 procps)  # iproute2, procps: ss, ps

@@ -6,6 +6,7 @@ add_executable(tiltsim_tests
   support/test_support.hpp
   support/model_test_support.hpp
   unit/config/test_input_guard.cpp
+  unit/config/test_key_tables.cpp
   unit/config/test_loader.cpp
   unit/config/test_loader_text.cpp
   unit/config/test_model_keys.cpp
@@ -124,3 +125,16 @@ add_test(NAME deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
 set_tests_properties(deb PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME completion COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/completion_test.sh
          $<TARGET_FILE:tiltsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Debian's python3, where python3-jsonschema and python3-yaml install (another python3 may come
+# first on PATH).
+if(EXISTS /usr/bin/python3)
+  set(TILTSIM_TEST_PYTHON /usr/bin/python3)
+else()
+  set(TILTSIM_TEST_PYTHON python3)
+endif()
+# The JSON Schemas (schemas/, `tiltsim schema`): committed = generated, shipped files validate,
+# bad-input cases about keys, types and ranges fail (python3-jsonschema; skipped without it).
+add_test(NAME schema COMMAND ${TILTSIM_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/schema_test.py
+                             $<TARGET_FILE:tiltsim> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(schema PROPERTIES SKIP_RETURN_CODE 77)

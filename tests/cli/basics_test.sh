@@ -62,13 +62,13 @@ check_examples() {  # check_examples [COMMAND]: the examples of `tiltsim [COMMAN
 "$TILTSIM" --help >"$WORK/help.txt"
 check "tiltsim --help gives two examples" [ "$(help_examples "$WORK/help.txt" | wc -l)" -eq 2 ]
 # The top-level help lists each subcommand on one line and fits a 100-column terminal.
-for cmd in run batch validate diff trim envelope; do
+for cmd in run batch validate diff trim envelope schema; do
   check "tiltsim --help lists $cmd on one line" grep -qE "^  $cmd +[A-Z]" "$WORK/help.txt"
 done
 check "tiltsim --help fits in 100 columns" [ "$(awk 'length > 100' "$WORK/help.txt" | wc -l)" -eq 0 ]
 check "the usage names the program tiltsim, not its path" \
   grep -q '^Usage: tiltsim \[OPTIONS\] SUBCOMMAND$' "$WORK/help.txt"
-for cmd in "" run batch validate diff trim envelope; do
+for cmd in "" run batch validate diff trim envelope schema; do
   check_examples $cmd
 done
 check "a run example's CSV landed in its own directory" \
@@ -77,13 +77,13 @@ check "a run example's CSV landed in its own directory" \
 # ---- usage errors --------------------------------------------------------------------------
 expect_exit "no subcommand exits 2" 2 "$TILTSIM"
 expect_stderr "no subcommand: says a command is missing" "tiltsim: missing a command"
-for cmd in run batch validate diff trim envelope; do
+for cmd in run batch validate diff trim envelope schema; do
   expect_in "no subcommand: lists $cmd" "$WORK/err" "  $cmd  "
 done
 expect_stderr "no subcommand: gives the examples" "$ tiltsim run scenarios/paper_pitch18.yaml"
 expect_stderr "no subcommand: points to a command's --help" "tiltsim COMMAND --help"
 check "no subcommand: nothing on stdout" [ ! -s "$WORK/out" ]
-for cmd in run batch validate diff trim envelope; do
+for cmd in run batch validate diff trim envelope schema; do
   expect_exit "tiltsim $cmd without arguments exits 2" 2 "$TILTSIM" "$cmd"
   expect_stderr "tiltsim $cmd without arguments: its usage" "Usage: tiltsim $cmd [OPTIONS]"
   expect_stderr "tiltsim $cmd without arguments: an example" "$ tiltsim $cmd "
