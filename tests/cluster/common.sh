@@ -164,3 +164,18 @@ stop_pid() {  # NAME PID
 }
 
 now() { date +%s.%N; }
+rate() { awk -v n="$1" -v t="$2" 'BEGIN { printf "%.1f", n / t }'; }  # N SECONDS: runs/s
+
+# DIR: after the chunks of the sweep in DIR ran elsewhere: each chunk's status, the collection
+# (--no-run), and every output byte-identical to one local `tiltsim batch` of the same runs (its
+# wall time in t_local [s]).
+collect_and_compare() {
+  local D=$1 t0
+  check "each chunk recorded its 10 runs" [ "$(cat "$D"/chunks/*.status | wc -l)" = $SWEEP_RUNS ]
+  check "--no-run collects the sweep" make_sweep "$D" --no-run
+  check "... all complete" grep -q "$SWEEP_RUNS ok, 0 failed .* 0 not complete" "$WORK/sweep.out"
+  t0=$(now)
+  check "the same runs as one local tiltsim batch" local_reference "$D" "$WORK/local"
+  t_local=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }')
+  check_same_outputs "$D" "$WORK/local"
+}

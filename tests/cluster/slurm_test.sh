@@ -141,17 +141,10 @@ check "the array ends within 300 s" wait_job "$jid" 300
 t_chunks=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }')
 check "its 4 tasks completed with exit code 0" tasks_ok "$jid" 4
 check "each task wrote its output file" [ "$(ls "$WORK"/submit/slurm-"$jid"_*.out | wc -l)" = 4 ]
-check "each chunk recorded its 10 runs" [ "$(cat "$D"/chunks/*.status | wc -l)" = $SWEEP_RUNS ]
-check "--no-run collects the sweep" make_sweep "$D" --no-run
-check "... all complete" grep -q "$SWEEP_RUNS ok, 0 failed .* 0 not complete" "$WORK/sweep.out"
-t0=$(now)
-check "the same runs as one local tiltsim batch" local_reference "$D" "$WORK/local"
-t_local=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }')
-check_same_outputs "$D" "$WORK/local"
+collect_and_compare "$D"
 
 # --- Figures (--measure) -----------------------------------------------------------------------
 if [[ $MEASURE -eq 1 ]]; then
-  rate() { awk -v n="$1" -v t="$2" 'BEGIN { printf "%.1f", n / t }'; }
   t0=$(now)
   jid=$(cd "$WORK/submit" && sbatch --parsable --array=1-20 --output=/dev/null --wrap true)
   check "20 empty array tasks end" wait_job "$jid" 300

@@ -109,17 +109,10 @@ check "... each with exit code 0" \
   awk -F'\t' 'NR > 1 { n++; if ($7 != 0) bad = 1 } END { exit bad || n != 4 }' "$H/chunks.joblog"
 check "... on both hosts" [ "$(awk -F'\t' 'NR > 1 { print $2 }' "$H/chunks.joblog" | sort -u | tr '\n' ' ')" = "node1 node2 " ]
 check "sshd accepted the logins by key" grep -q "Accepted publickey for $user from 127.0.0.1" "$H/sshd.log"
-check "each chunk recorded its 10 runs" [ "$(cat "$D"/chunks/*.status | wc -l)" = $SWEEP_RUNS ]
-check "--no-run collects the sweep" make_sweep "$D" --no-run
-check "... all complete" grep -q "$SWEEP_RUNS ok, 0 failed .* 0 not complete" "$WORK/sweep.out"
-t0=$(now)
-check "the same runs as one local tiltsim batch" local_reference "$D" "$WORK/local"
-t_local=$(awk -v a="$t0" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }')
-check_same_outputs "$D" "$WORK/local"
+collect_and_compare "$D"
 
 # --- Figures (--measure) -----------------------------------------------------------------------
 if [[ $MEASURE -eq 1 ]]; then
-  rate() { awk -v n="$1" -v t="$2" 'BEGIN { printf "%.1f", n / t }'; }
   P="$WORK/sweeps/per_run"
   check "the sweep as one run per ssh job (jobs.txt)" make_sweep "$P" --no-run
   t0=$(now)
