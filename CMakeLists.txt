@@ -82,6 +82,7 @@ add_library(tiltsim_core STATIC
   src/io/timeseries.cpp
   # config/
   src/config/input_guard.cpp
+  src/config/input_hash.cpp
   src/config/loader.cpp
   src/config/model_keys.cpp
   src/config/overrides.cpp
@@ -115,6 +116,8 @@ endif()
 add_executable(tiltsim
   src/cli/main.cpp
   src/cli/batch_command.cpp
+  src/cli/batch_jobs.cpp
+  src/cli/batch_workers.cpp
   src/cli/diff_command.cpp
   src/cli/envelope_command.cpp
   src/cli/exit_code.cpp

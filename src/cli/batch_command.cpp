@@ -2,36 +2,26 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/mman.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <exception>
-#include <filesystem>
 #include <fstream>
-#include <map>
-#include <new>
+#include <string_view>
 #include <thread>
 #include <vector>
 
+#include "batch_jobs.hpp"
+#include "batch_workers.hpp"
 #include "help_text.hpp"
-#include "run_arguments.hpp"
 #include "run_command.hpp"
+#include "tiltsim/config/input_hash.hpp"
 #include "tiltsim/core/error.hpp"
 
 namespace tiltsim::cli {
 namespace {
-
-struct Job {
-  long line = 0;  // 1-based line in the jobs file
-  RunOptions options;
-  std::string output;  // the CSV it writes: -o, else <scenario name>.csv as `tiltsim run` names it
-};
 
 // Where a finished job is recorded (--status, --logs); shared by the workers.
 struct JobRecords {
@@ -39,58 +29,45 @@ struct JobRecords {
   bool logs = false;   // each job's stderr to log_path(job)
 };
 
-// Every job of the file, each line parsed as `tiltsim run` arguments. Throws InputError, located
-// at the line (file:line:1: option: problem), for an unreadable file or a malformed line.
-std::vector<Job> read_jobs(const std::string& path, bool quiet) {
+// The jobs of the file and the problems found in it: each line parsed and checked as `tiltsim run`
+// would check it (batch_jobs.hpp), then the files they write against each other. Each problem is
+// located at its line (JOBS:LINE:1: option: problem). Throws InputError for an unreadable file.
+struct JobFile {
+  std::vector<Job> jobs;
+  std::vector<std::string> problems;
+};
+
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+constexpr std::size_t kProblemsShown = 50;  // more bad lines are counted, not listed
+
+JobFile read_jobs(const std::string& path, const BatchOptions& options) {
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot read the jobs file", path));
-  std::vector<Job> jobs;
-  std::map<std::string, long> written;  // output path -> line that writes it
-  auto claim = [&](const std::string& file, const char* option, long line) {
-    if (file.empty()) return;
-    const auto [it, fresh] = written.emplace(file, line);
-    if (!fresh) {
-      throw InputError(fmt::format("{}:{}:1: {}: {} is also written by line {}", path, line, option,
-                                   file, it->second));
-    }
-  };
+  JobFile file;
   std::string text;
   for (long line = 1; std::getline(in, text); ++line) {
+    // A UTF-8 byte-order mark (as some editors save) is not part of the first path; a CR before
+    // the LF (a file saved with CRLF line ends) is not part of the last argument.
+    if (line == 1 && text.compare(0, kUtf8Bom.size(), kUtf8Bom) == 0)
+      text.erase(0, kUtf8Bom.size());
+    if (!text.empty() && text.back() == '\r') text.pop_back();
     const std::size_t first = text.find_first_not_of(" \t\r");
     if (first == std::string::npos || text[first] == '#') continue;
     if (text.find('\0') != std::string::npos) {
-      throw InputError(fmt::format("{}:{}:1: the line holds a NUL byte", path, line));
+      file.problems.push_back(fmt::format("{}:{}:1: the line holds a NUL byte", path, line));
+      continue;
     }
-    CLI::App app{"one batch job: the arguments of tiltsim run"};
-    RunArguments args;
-    add_run_options(app, args);
-    Job job;
-    job.line = line;
     try {
-      app.parse(text, false);
-      job.options = finish_run_options(args);
-    } catch (const CLI::ParseError& e) {
-      throw InputError(fmt::format("{}:{}:1: {}", path, line, e.what()));
+      file.jobs.push_back(parse_job(text, line, options.quiet));
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}:{}:1: {}", path, line, e.what()));
+      file.problems.push_back(fmt::format("{}:{}:1: {}", path, line, e.what()));
     }
-    if (job.options.output_path == "-") {
-      throw InputError(
-          fmt::format("{}:{}:1: --output: a batch job cannot write its CSV to stdout (give a file)",
-                      path, line));
-    }
-    job.output = job.options.output_path.empty()
-                     ? std::filesystem::path(job.options.scenario_path).stem().string() + ".csv"
-                     : job.options.output_path;
-    claim(job.options.output_path, "--output", line);
-    claim(job.options.summary_path, "--summary", line);
-    claim(job.options.dump_config_path, "--dump-config", line);
-    if (quiet) job.options.quiet = true;
-    job.options.progress = false;  // the workers share stderr
-    jobs.push_back(std::move(job));
   }
   if (in.bad()) throw InputError(fmt::format("{}: read error", path));
-  return jobs;
+  for (std::string& clash : output_clashes(path, file.jobs, options.logs, options.status_path)) {
+    file.problems.push_back(std::move(clash));
+  }
+  return file;
 }
 
 // Runs one job as `tiltsim run` would (run_command reports its own errors, as in main); reports a
@@ -102,14 +79,6 @@ ExitCode run_job(const std::string& jobs_path, const Job& job) {
                  exit_status(code));
   }
   return code;
-}
-
-// The job's log with --logs: its CSV's path with ".csv" replaced by ".log" (".log" appended to any
-// other name).
-std::string log_path(const Job& job) {
-  const std::string& out = job.output;
-  const bool csv = out.size() > 4 && out.compare(out.size() - 4, 4, ".csv") == 0;
-  return (csv ? out.substr(0, out.size() - 4) : out) + ".log";
 }
 
 // Runs one job with its records: its stderr in its log (--logs; a failure is also named, with its
@@ -149,61 +118,12 @@ ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobR
   return code;
 }
 
-// The jobs' exit codes, each worker taking the next unstarted job from a counter shared by all
-// (an anonymous shared mapping: the workers are forked, not exec'd, and the program has no
-// threads). A job whose worker died keeps kInternalError.
-std::vector<ExitCode> run_on_workers(const std::string& jobs_path, const std::vector<Job>& jobs,
-                                     int workers, const JobRecords& records) {
-  const std::size_t n = jobs.size();
-  std::vector<ExitCode> codes(n, ExitCode::kInternalError);
-  // Here, one job after another: one worker, or no shared memory or no fork to be had.
-  auto run_here = [&](ExitCode* out) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = run_and_record(jobs_path, jobs[i], records);
-  };
-  if (workers <= 1) {
-    run_here(codes.data());
-    return codes;
+// --dry-run: "LINE INPUT_HASH OUTPUT" per good job on stdout, in the file's order.
+void print_plan(const std::vector<Job>& jobs) {
+  for (const Job& job : jobs) {
+    const std::string hash = input_hash(job.options.scenario_path, job.options.overrides);
+    std::printf("%ld %s %s\n", job.line, hash.c_str(), job.output.c_str());
   }
-  struct Shared {
-    std::atomic<long> next{0};
-  };
-  static_assert(std::atomic<long>::is_always_lock_free,
-                "a lock-free counter works across processes");
-  const std::size_t bytes = sizeof(Shared) + n * sizeof(ExitCode);
-  void* memory = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (memory == MAP_FAILED) {
-    run_here(codes.data());
-    return codes;
-  }
-  Shared* shared = new (memory) Shared;
-  ExitCode* shared_codes = reinterpret_cast<ExitCode*>(static_cast<char*>(memory) + sizeof(Shared));
-  std::fill(shared_codes, shared_codes + n, ExitCode::kInternalError);
-  std::fflush(nullptr);  // nothing buffered is copied into the workers
-  std::vector<pid_t> pids;
-  for (int w = 0; w < workers; ++w) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      for (long i; (i = shared->next.fetch_add(1)) < static_cast<long>(n);) {
-        shared_codes[i] = run_and_record(jobs_path, jobs[static_cast<std::size_t>(i)], records);
-      }
-      std::fflush(nullptr);
-      ::_exit(exit_status(ExitCode::kOk));
-    }
-    if (pid < 0) break;  // fewer workers than asked; those started take every job
-    pids.push_back(pid);
-  }
-  if (pids.empty()) run_here(shared_codes);
-  for (const pid_t pid : pids) {
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (WIFSIGNALED(status)) {
-      std::fprintf(stderr, "tiltsim: batch: a worker was killed by signal %d\n", WTERMSIG(status));
-    }
-  }
-  std::copy(shared_codes, shared_codes + n, codes.begin());
-  ::munmap(memory, bytes);
-  return codes;
 }
 
 }  // namespace
@@ -222,11 +142,19 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
       ->type_name("FILE");
   cmd->add_flag("--logs", options.logs,
                 "Each job's stderr to its own file: its CSV's path with .csv replaced by .log");
+  cmd->add_flag("--dry-run", options.dry_run,
+                "Check every line and run nothing: print 'LINE INPUT_HASH OUTPUT' per good job "
+                "(the input_hash its --summary would hold); the bad lines on stderr, exit 2");
   cmd->footer(help_footer({
       {"Jobs file",
        {"Each line of JOBS holds the arguments of one `tiltsim run` ('#' comments, blank lines",
-        "skipped). Every line is checked before any job runs; each job writes the files its",
-        "`tiltsim run` would, byte for byte. The exit code is the largest of the jobs'."}},
+        "skipped; a UTF-8 byte-order mark and CRLF line ends are allowed). Every line is checked",
+        "before any job runs (its scenario loaded with its overrides, its options, and every file",
+        "the batch writes against the others, by device and inode, /dev/null excepted): a bad",
+        "line is named as JOBS:LINE:1 and nothing runs (exit 2). Each job writes the files its",
+        "`tiltsim run` would, byte for byte. The exit code is the largest of the jobs' (3: a job",
+        "whose worker was killed, its line named). SIGINT, SIGTERM and SIGHUP are passed on to",
+        "the workers, which also die with the batch if it is killed; then 128 + the signal."}},
       examples({"printf 'scenarios/hover.yaml -o hover.csv\\nscenarios/roll_hover.yaml -o "
                 "roll.csv\\n' >runs.jobs",
                 "tiltsim batch runs.jobs -j 2 --status runs.status"}),
@@ -235,8 +163,29 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
 }
 
 ExitCode batch_command(const BatchOptions& options) {
-  // A malformed jobs file throws InputError: reported by main (exit 2), before any job runs.
-  const std::vector<Job> jobs = read_jobs(options.jobs_path, options.quiet);
+  // A malformed jobs file (InputError) is reported by main (exit 2); a bad line is reported here,
+  // each at its line, before any job runs (exit 2, nothing run).
+  const JobFile file = read_jobs(options.jobs_path, options);
+  const std::vector<Job>& jobs = file.jobs;
+  if (options.dry_run) print_plan(jobs);
+  if (!file.problems.empty()) {
+    const std::size_t shown =
+        options.dry_run ? file.problems.size() : std::min(file.problems.size(), kProblemsShown);
+    for (std::size_t i = 0; i < shown; ++i) {
+      std::fprintf(stderr, "tiltsim: error: %s\n", file.problems[i].c_str());
+    }
+    if (shown < file.problems.size()) {
+      std::fprintf(stderr, "tiltsim: error: %s: %zu more problems not listed\n",
+                   options.jobs_path.c_str(), file.problems.size() - shown);
+    }
+    if (!options.dry_run) {
+      std::fprintf(stderr, "tiltsim: batch: %s: nothing run (%zu problem%s)\n",
+                   options.jobs_path.c_str(), file.problems.size(),
+                   file.problems.size() == 1 ? "" : "s");
+    }
+    return ExitCode::kBadInput;
+  }
+  if (options.dry_run) return ExitCode::kOk;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int asked = options.workers > 0 ? options.workers : static_cast<int>(cores);
   const int workers = static_cast<int>(std::min<std::size_t>(
@@ -252,11 +201,15 @@ ExitCode batch_command(const BatchOptions& options) {
       return ExitCode::kBadInput;
     }
   }
-  const std::vector<ExitCode> codes = run_on_workers(options.jobs_path, jobs, workers, records);
+  std::vector<long> lines;
+  for (const Job& job : jobs) lines.push_back(job.line);
+  const WorkerResult result = run_on_workers(options.jobs_path, lines, workers, [&](std::size_t i) {
+    return run_and_record(options.jobs_path, jobs[i], records);
+  });
   if (records.status_fd >= 0) ::close(records.status_fd);
   long ok = 0, failed = 0, bad = 0, internal = 0;
   ExitCode exit_code = ExitCode::kOk;
-  for (const ExitCode code : codes) {
+  for (const ExitCode code : result.codes) {
     exit_code = std::max(exit_code, code);
     if (code == ExitCode::kOk)
       ++ok;
@@ -266,6 +219,13 @@ ExitCode batch_command(const BatchOptions& options) {
       ++bad;
     else
       ++internal;
+  }
+  if (result.stop_signal != 0) {
+    // Stopped: the workers got the signal too and are gone; the batch ends by it (128 + N).
+    std::fprintf(stderr, "tiltsim: batch: %s: stopped by %s: %ld of %zu runs finished\n",
+                 options.jobs_path.c_str(), signal_name(result.stop_signal).c_str(),
+                 ok + failed + bad, jobs.size());
+    end_by_signal(result.stop_signal);
   }
   if (!options.quiet) {
     std::string line =

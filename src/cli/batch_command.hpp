@@ -5,8 +5,13 @@
 // job writes what `tiltsim run` with its arguments writes, byte for byte.
 // --status FILE records each finished job as it ends (so an interrupted batch shows what finished);
 // --logs sends each job's stderr to a file beside its CSV.
-// Exit code: the largest of the jobs' (0 ok, 1 a run failed, 2 bad input, 3 internal error); 2 with
-// nothing run when a line of the jobs file is malformed.
+// Every line is checked completely before any job runs (batch_jobs.hpp): a bad line, or two jobs
+// writing one file, is reported at its line and nothing runs (exit 2). --dry-run stops there and
+// prints each job's input hash (config/input_hash.hpp), as scripts/sweep_gains.sh uses to find
+// stale results. The workers die with the batch (batch_workers.hpp).
+// Exit code: the largest of the jobs' (0 ok, 1 a run failed, 2 bad input, 3 internal error or a
+// job whose worker was killed); 2 with nothing run when a line of the jobs file is bad; 128 + N
+// when the batch was stopped by signal N (SIGINT, SIGTERM, SIGHUP: forwarded to the workers first).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -22,6 +27,7 @@ struct BatchOptions {
   bool quiet = false;       // -q: as -q on every job, and no batch summary line
   std::string status_path;  // --status: one line "LINE EXIT OUTPUT" per finished job ("": none)
   bool logs = false;        // --logs: each job's stderr to its output path, .csv -> .log
+  bool dry_run = false;     // --dry-run: check every line, print "LINE INPUT_HASH OUTPUT", run none
 };
 
 CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options);

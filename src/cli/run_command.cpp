@@ -9,6 +9,7 @@
 #include "progress.hpp"
 #include "run_arguments.hpp"
 #include "signal_cleanup.hpp"
+#include "tiltsim/config/input_hash.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/version.hpp"
@@ -75,25 +76,40 @@ void warn_if_large(const Scenario& scenario, const std::string& out) {
                out == "-" ? "stdout" : out.c_str(), size.bytes / 1e9, size.rows, size.steps);
 }
 
-// The run; throws InputError for bad input and OutputError for an output that cannot be opened
-// (report_errors makes both kBadInput).
-ExitCode run(const RunOptions& options) {
-  std::optional<SummaryFormat> summary_format;
+}  // namespace
+
+CheckedRun check_run(const RunOptions& options) {
+  CheckedRun checked;
   if (!options.summary_path.empty()) {
-    summary_format = summary_format_for_path(options.summary_path);
-    if (!summary_format) {
+    checked.summary_format = summary_format_for_path(options.summary_path);
+    if (!checked.summary_format) {
       throw InputError(fmt::format("--summary {}: unknown format (name it {})",
                                    options.summary_path,
                                    enum_name_list(kSummaryFormatExtensions, ", ", " or ")));
     }
   }
-  const Scenario scenario = load_scenario(options.scenario_path, options.overrides);
+  checked.scenario = load_scenario(options.scenario_path, options.overrides);
+  checked.output =
+      options.output_path.empty() ? checked.scenario.name + ".csv" : options.output_path;
+  return checked;
+}
+
+namespace {
+
+// The run; throws InputError for bad input and OutputError for an output that cannot be opened
+// (report_errors makes both kBadInput).
+ExitCode run(const RunOptions& options) {
+  const CheckedRun checked = check_run(options);
+  const Scenario& scenario = checked.scenario;
+  const std::optional<SummaryFormat>& summary_format = checked.summary_format;
+  // The hash of the inputs just loaded, for the summary (read again: the loader keeps no text).
+  const std::string hash =
+      summary_format ? input_hash(options.scenario_path, options.overrides) : std::string();
   for (const std::string& warning : actuator_step_warnings(
            scenario.vehicle.actuators, scenario.sim.dt, scenario.sim.integrator)) {
     std::fprintf(stderr, "tiltsim: warning: %s\n", warning.c_str());
   }
-  const std::string out =
-      options.output_path.empty() ? scenario.name + ".csv" : options.output_path;
+  const std::string& out = checked.output;
   warn_if_large(scenario, out);
   SignalCleanup cleanup;  // declared first, so disarmed only after `file` removed its temporary
   if (!options.dump_config_path.empty()) {
@@ -117,9 +133,9 @@ ExitCode run(const RunOptions& options) {
     writer.flush();
     file.commit();
     if (summary_format) {
-      write_file(
-          options.summary_path,
-          format_run_summary(run_summary_fields(scenario, result, wall_time), *summary_format));
+      write_file(options.summary_path,
+                 format_run_summary(run_summary_fields(scenario, result, wall_time, hash),
+                                    *summary_format));
     }
     if (!options.quiet) print_summary(scenario, result, out);
     if (result.failure) {

@@ -3,11 +3,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "exit_code.hpp"
 #include "tiltsim/config/overrides.hpp"
+#include "tiltsim/io/run_summary.hpp"
+#include "tiltsim/sim/scenario.hpp"
 
 namespace tiltsim::cli {
 
@@ -20,6 +23,18 @@ struct RunOptions {
   bool quiet = false;               // -q: no summary line, no progress line
   bool progress = true;             // false: never a progress line (batch jobs share stderr)
 };
+
+// What `run` checks before it writes anything: the summary's format (from its extension) and the
+// scenario loaded with its overrides; the CSV's path.
+struct CheckedRun {
+  Scenario scenario;
+  std::string output;  // -o, else <scenario name>.csv (as the run names it)
+  std::optional<SummaryFormat> summary_format;  // empty: no --summary
+};
+
+// Throws InputError where the run would, before it runs: `tiltsim batch` checks every job with it
+// before any job starts.
+CheckedRun check_run(const RunOptions& options);
 
 struct RunArguments;  // run_arguments.hpp
 

@@ -45,7 +45,8 @@ std::optional<SummaryFormat> summary_format_for_path(const std::string& path) {
   return enum_from_name(kSummaryFormatExtensions, std::filesystem::path(path).extension().string());
 }
 
-Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time) {
+Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time,
+                            const std::string& input_hash) {
   const RunMetrics& m = result.metrics;
   const bool tracking = m.has_reference;
   const auto tracked = [tracking](const char* name, double value) {
@@ -63,6 +64,7 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(result.failure ? number("diverged_t_s", result.failure->t) : null("diverged_t_s"));
   f.push_back(result.failure ? text("diverged_variable", result.failure->variable)
                              : null("diverged_variable"));
+  f.push_back(input_hash.empty() ? null("input_hash") : text("input_hash", input_hash));
   f.push_back(tracked("final_position_error_m", m.final_position_error));
   f.push_back(tracked("rms_position_error_m", m.rms_position_error));
   f.push_back(tracked("max_position_error_m", m.max_position_error));

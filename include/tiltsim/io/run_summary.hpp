@@ -31,8 +31,11 @@ std::optional<SummaryFormat> summary_format_for_path(const std::string& path);
 
 // The record: one field per figure, each key with its unit ("rms_position_error_m"), each value a
 // number, string, boolean or null (no nesting), so that it is also one CSV row.
-// `wall_time` [s]: the caller's measure of the run (the library keeps no clock).
-Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time);
+// `wall_time` [s]: the caller's measure of the run (the library keeps no clock). `input_hash`: the
+// hash of the run's resolved inputs (config/input_hash.hpp), computed by the caller (io/ does not
+// read configuration files); empty gives null.
+Document run_summary_fields(const Scenario& scenario, const RunResult& result, double wall_time,
+                            const std::string& input_hash = {});
 
 // The field names in order (the CSV header), identical for every run.
 std::vector<std::string> run_summary_columns();
