@@ -75,6 +75,7 @@ add_library(tiltsim_core STATIC
   src/io/csv_reader.cpp
   src/io/csv_writer.cpp
   src/io/envelope_csv.cpp
+  src/io/file_identity.cpp
   src/io/document_writer.cpp
   src/io/output_estimate.cpp
   src/io/output_file.cpp

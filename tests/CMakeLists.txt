@@ -18,6 +18,7 @@ add_executable(tiltsim_tests
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp
   unit/io/test_document_writer.cpp
+  unit/io/test_file_identity.cpp
   unit/io/test_output_estimate.cpp
   unit/io/test_output_file.cpp
   unit/io/test_run_summary.cpp
