@@ -168,37 +168,122 @@ collect_status() {
 }
 collect_status
 
-# The job list, and the runs still to do.
-complete() {
-  local code=""
-  [[ -f "$1.exit" ]] && read -r code <"$1.exit"
-  [[ "$code" == [012] ]]
+# Each run's `tiltsim batch` line (all runs; batch.txt gets those to do), and what `tiltsim batch
+# --dry-run` says of it now: its input hash (the `input_hash` its summary will hold), or the bad-input
+# message that rejects it (a value the loader refuses: the run's outcome is exit 2, recorded by
+# `tiltsim batch --keep-going`, which runs the good lines and records each bad one as exit 2).
+declare -a batch_lines
+: >"$outdir/plan.txt.tmp"
+for ((r = 0; r < total; r++)); do
+  base="$outdir/runs/${run_names[$r]}"
+  b "$scenario"; batch_line="$B"
+  IFS=$'\x1f' read -r -a vals <<<"${run_values[$r]}"
+  for i in "${!keys[@]}"; do b "${keys[$i]}=${vals[$i]}"; batch_line+=" --set $B"; done
+  b "$base.csv"; batch_line+=" -q -o $B"
+  b "$base.summary.csv"; batch_line+=" --summary $B"
+  b "$base.yaml"; batch_line+=" --dump-config $B"
+  batch_lines[$r]="$batch_line"
+  printf '%s\n' "$batch_line" >>"$outdir/plan.txt.tmp"
+done
+mv "$outdir/plan.txt.tmp" "$outdir/plan.txt"
+declare -A planned_hash rejected
+plan_code=0
+"$tiltsim" batch "$outdir/plan.txt" --dry-run >"$outdir/plan.out" 2>"$outdir/plan.err" || plan_code=$?
+[[ $plan_code -eq 0 || $plan_code -eq 2 ]] || die "tiltsim batch --dry-run failed (exit $plan_code): $(head -c 500 "$outdir/plan.err")"
+while read -r line hash _; do planned_hash[$line]="$hash"; done <"$outdir/plan.out"
+prefix="tiltsim: error: $outdir/plan.txt:"
+while IFS= read -r msg; do
+  [[ "$msg" == "$prefix"* ]] || continue
+  rest="${msg#"$prefix"}"
+  line="${rest%%:*}"
+  [[ "$line" =~ ^[0-9]+$ ]] && rejected[$line]="tiltsim: error: ${rest#*:1: }"
+done <"$outdir/plan.err"
+for ((r = 0; r < total; r++)); do
+  [[ -n "${planned_hash[$((r + 1))]:-}" || -n "${rejected[$((r + 1))]:-}" ]] ||
+    die "tiltsim batch --dry-run said nothing of run $((r + 1)): $(head -c 500 "$outdir/plan.err")"
+done
+rm -f "$outdir/plan.txt" "$outdir/plan.out" "$outdir/plan.err"
+
+# The input_hash and diverged fields of every summary there is (one awk for all: a process start
+# costs milliseconds), as "FILE<TAB>HASH<TAB>DIVERGED"; a summary without its row gives nothing.
+declare -A summary_hash summary_diverged
+read_summaries() {
+  summary_hash=() summary_diverged=()
+  local file hash diverged
+  while IFS=$'\t' read -r file hash diverged; do
+    summary_hash[$file]="$hash" summary_diverged[$file]="$diverged"
+  done < <(find "$outdir/runs" -maxdepth 1 -name '*.summary.csv' -size +0 -print0 | xargs -0 -r awk '
+    function cells(line, out,    n, i, c, cell, quoted) {  # one CSV row: quotes, "" inside them
+      n = 0; cell = ""; quoted = 0
+      for (i = 1; i <= length(line); i++) {
+        c = substr(line, i, 1)
+        if (quoted) {
+          if (c != "\"") cell = cell c
+          else if (substr(line, i + 1, 1) == "\"") { cell = cell c; i++ }
+          else quoted = 0
+        } else if (c == "\"") quoted = 1
+        else if (c == ",") { out[++n] = cell; cell = "" }
+        else cell = cell c
+      }
+      out[++n] = cell
+      return n
+    }
+    FNR == 1 { h = 0; d = 0; n = split($0, names, ","); for (i = 1; i <= n; i++) { if (names[i] == "input_hash") h = i; if (names[i] == "diverged") d = i } }
+    FNR == 2 && h && d { cells($0, row); printf "%s\t%s\t%s\n", FILENAME, row[h], row[d] }')
 }
+
+# The state of run R now, in STATE: "rejected" (complete: exit 2 recorded, and the dry run still
+# rejects its line);
+# "done" (complete: exit 0 with a summary that did not diverge, or exit 1 with one that did, its
+# input_hash the one the run would have now, its CSV and configuration there, a failure's log
+# not empty); else a run to do: "stale" (done, but with other inputs: the scenario, its vehicle or
+# gains, or the swept values changed), "failed" (ended for a reason outside the simulation: an
+# exit code other than 0 and 1 — 3 internal error, 128+N killed by a signal, 2 from an output that
+# could not be written — or a summary, CSV, configuration or log missing or empty, as after a full
+# disk) or "new" (never finished).
+run_state() {
+  local r="$1" base="$outdir/runs/${run_names[$1]}" code="" hash diverged
+  [[ -f "$base.exit" ]] && read -r code <"$base.exit"
+  if [[ -z "$code" ]]; then STATE=new; return; fi
+  if [[ -n "${rejected[$((r + 1))]:-}" ]]; then
+    if [[ "$code" == 2 ]]; then STATE=rejected; else STATE=stale; fi
+    return
+  fi
+  STATE=failed
+  [[ "$code" == 0 || "$code" == 1 ]] || return 0
+  [[ -s "$base.csv" && -s "$base.yaml" && -f "$base.log" ]] || return 0
+  [[ "$code" == 0 || -s "$base.log" ]] || return 0
+  hash="${summary_hash[$base.summary.csv]:-}" diverged="${summary_diverged[$base.summary.csv]:-}"
+  [[ -n "$hash" ]] || return 0
+  [[ ( "$code" == 0 && "$diverged" == false ) || ( "$code" == 1 && "$diverged" == true ) ]] || return 0
+  if [[ "$hash" != "${planned_hash[$((r + 1))]}" ]]; then STATE=stale; return; fi
+  STATE=done
+}
+complete_state() { [[ "$STATE" == done || "$STATE" == rejected ]]; }
+
+# The job list, and the runs still to do.
+read_summaries
 : >"$outdir/jobs.txt.tmp"
 : >"$outdir/pending.txt.tmp"
 : >"$outdir/batch.txt.tmp"
-pending=0 stale=()
+pending=0 stale=() n_stale=0 n_failed=0
 for ((r = 0; r < total; r++)); do
   base="$outdir/runs/${run_names[$r]}"
   q "$tiltsim"; line="$Q run"
   q "$scenario"; line+=" $Q"
-  b "$scenario"; batch_line="$B"
   IFS=$'\x1f' read -r -a vals <<<"${run_values[$r]}"
-  for i in "${!keys[@]}"; do
-    q "${keys[$i]}=${vals[$i]}"; line+=" --set $Q"
-    b "${keys[$i]}=${vals[$i]}"; batch_line+=" --set $B"
-  done
+  for i in "${!keys[@]}"; do q "${keys[$i]}=${vals[$i]}"; line+=" --set $Q"; done
   q "$base"; qb="${Q%\'}"  # quoted, open at the end: $qb.csv' etc.
   line+=" -q -o $qb.csv' --summary $qb.summary.csv' --dump-config $qb.yaml' 2>$qb.log'"
   line+="; echo \$? >$qb.exit.tmp' && mv $qb.exit.tmp' $qb.exit'"
   printf '%s\n' "$line" >>"$outdir/jobs.txt.tmp"
   run_lines[$r]="$line"
-  if ! complete "$base"; then
+  run_state "$r"
+  if ! complete_state; then
+    [[ $STATE != stale ]] || n_stale=$((n_stale + 1))
+    [[ $STATE != failed ]] || n_failed=$((n_failed + 1))
     printf '%s\n' "$line" >>"$outdir/pending.txt.tmp"
-    b "$base.csv"; batch_line+=" -q -o $B"
-    b "$base.summary.csv"; batch_line+=" --summary $B"
-    b "$base.yaml"; batch_line+=" --dump-config $B"
-    printf '%s\n' "$batch_line" >>"$outdir/batch.txt.tmp"
+    printf '%s\n' "${batch_lines[$r]}" >>"$outdir/batch.txt.tmp"
     pending=$((pending + 1))
     [[ $no_run -eq 1 ]] || stale+=("$base.csv" "$base.summary.csv" "$base.yaml" "$base.exit")
   fi
@@ -222,20 +307,23 @@ if [[ -n "$chunks" ]]; then
   for ((k = 1; k <= n_chunks; k++)); do
     q "$tiltsim"; line="$Q batch"
     q "$outdir/chunks/$k.txt"; line+=" $Q -j $jobs -q"
-    q "$outdir/chunks/$k.status"; line+=" --status $Q --logs"
+    q "$outdir/chunks/$k.status"; line+=" --status $Q --logs --keep-going"
     printf '%s\n' "$line" >>"$outdir/chunks.txt.tmp"
   done
   mv "$outdir/chunks.txt.tmp" "$outdir/chunks.txt"
 fi
 
 echo "sweep_gains: $total runs ($pending to do, $((total - pending)) complete) under $outdir; binary $tiltsim"
+[[ $((n_stale + n_failed)) -eq 0 ]] || echo "sweep_gains: of the $pending to do, $n_stale stale" \
+  "(input_hash differs: the scenario, its vehicle or gains changed since they ran) and $n_failed" \
+  "failed outside the simulation (exit code not 0 or 1, or an empty or missing summary, CSV or log)"
 [[ -z "$chunks" ]] || echo "sweep_gains: $n_chunks chunks of the $pending to do: $outdir/chunks.txt"
 if [[ $pending -gt 0 && $no_run -eq 0 ]]; then
   echo "sweep_gains: running $pending with tiltsim batch on $jobs workers"
   # Exit 1 or 2 when a run failed: each run's code is in batch.status, its stderr in its log; the
   # batch's line naming each failed run is left out here (summary.csv has them all).
   batch_err="$("$tiltsim" batch "$outdir/batch.txt" -j "$jobs" -q --status "$outdir/batch.status" \
-                 --logs 2>&1 >/dev/null)" || true
+                 --logs --keep-going 2>&1 >/dev/null)" || true
   [[ -z "$batch_err" ]] || grep -v '^tiltsim: batch: .*: exit [0-9]* (stderr in ' <<<"$batch_err" >&2 || true
   collect_status
 fi
@@ -273,11 +361,13 @@ empty_cells="$(printf ',%.0s' $(seq 1 "$n_fields") 2>/dev/null || true)"
 mv "$outdir/summary.csv.tmp" "$outdir/summary.csv"
 
 # pending.txt again, now listing what is still incomplete after this invocation.
+read_summaries
 ok=0 failed=0 incomplete=0
 : >"$outdir/pending.txt.tmp"
 for ((r = 0; r < total; r++)); do
   base="$outdir/runs/${run_names[$r]}"
-  if ! complete "$base"; then
+  run_state "$r"
+  if ! complete_state; then
     incomplete=$((incomplete + 1))
     printf '%s\n' "${run_lines[$r]}" >>"$outdir/pending.txt.tmp"
   elif read -r code <"$base.exit" && [[ "$code" == 0 ]]; then ok=$((ok + 1))

@@ -33,8 +33,9 @@ struct JobRecords {
 // would check it (batch_jobs.hpp), then the files they write against each other. Each problem is
 // located at its line (JOBS:LINE:1: option: problem). Throws InputError for an unreadable file.
 struct JobFile {
-  std::vector<Job> jobs;
-  std::vector<std::string> problems;
+  std::vector<Job> jobs;              // with --keep-going, the bad lines too (Job::problem)
+  std::vector<std::string> problems;  // the located messages, in the order found
+  bool batch_problem = false;         // one of the batch's own files (--status) clashes
 };
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
@@ -53,19 +54,26 @@ JobFile read_jobs(const std::string& path, const BatchOptions& options) {
     if (!text.empty() && text.back() == '\r') text.pop_back();
     const std::size_t first = text.find_first_not_of(" \t\r");
     if (first == std::string::npos || text[first] == '#') continue;
+    Job job;
     if (text.find('\0') != std::string::npos) {
-      file.problems.push_back(fmt::format("{}:{}:1: the line holds a NUL byte", path, line));
-      continue;
+      job.line = line;
+      job.problem = "the line holds a NUL byte";
+    } else {
+      job = parse_job(text, line, options.quiet);
     }
-    try {
-      file.jobs.push_back(parse_job(text, line, options.quiet));
-    } catch (const InputError& e) {
-      file.problems.push_back(fmt::format("{}:{}:1: {}", path, line, e.what()));
+    if (!job.problem.empty()) {
+      job.problem = fmt::format("{}:{}:1: {}", path, line, job.problem);
+      file.problems.push_back(job.problem);
     }
+    file.jobs.push_back(std::move(job));
   }
   if (in.bad()) throw InputError(fmt::format("{}: read error", path));
-  for (std::string& clash : output_clashes(path, file.jobs, options.logs, options.status_path)) {
-    file.problems.push_back(std::move(clash));
+  for (Clash& clash : output_clashes(path, file.jobs, options.logs, options.status_path)) {
+    if (clash.line == 0) file.batch_problem = true;
+    for (Job& job : file.jobs) {
+      if (job.line == clash.line && job.problem.empty()) job.problem = clash.message;
+    }
+    file.problems.push_back(std::move(clash.message));
   }
   return file;
 }
@@ -73,7 +81,8 @@ JobFile read_jobs(const std::string& path, const BatchOptions& options) {
 // Runs one job as `tiltsim run` would (run_command reports its own errors, as in main); reports a
 // non-zero exit with the job's line.
 ExitCode run_job(const std::string& jobs_path, const Job& job) {
-  const ExitCode code = run_command(job.options);
+  if (!job.problem.empty()) std::fprintf(stderr, "tiltsim: error: %s\n", job.problem.c_str());
+  const ExitCode code = job.problem.empty() ? run_command(job.options) : ExitCode::kBadInput;
   if (code != ExitCode::kOk) {
     std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line,
                  exit_status(code));
@@ -86,7 +95,7 @@ ExitCode run_job(const std::string& jobs_path, const Job& job) {
 // write(2) to a file opened with O_APPEND, so the workers' lines never interleave.
 ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobRecords& records) {
   int saved_stderr = -1;
-  if (records.logs) {
+  if (records.logs && !job.output.empty()) {
     const int log = ::open(log_path(job).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log < 0) {
       std::fprintf(stderr, "tiltsim: batch: %s:%ld: cannot write the log %s: %s\n",
@@ -121,6 +130,7 @@ ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobR
 // --dry-run: "LINE INPUT_HASH OUTPUT" per good job on stdout, in the file's order.
 void print_plan(const std::vector<Job>& jobs) {
   for (const Job& job : jobs) {
+    if (!job.problem.empty()) continue;
     const std::string hash = input_hash(job.options.scenario_path, job.options.overrides);
     std::printf("%ld %s %s\n", job.line, hash.c_str(), job.output.c_str());
   }
@@ -142,6 +152,9 @@ CLI::App* add_batch_subcommand(CLI::App& app, BatchOptions& options) {
       ->type_name("FILE");
   cmd->add_flag("--logs", options.logs,
                 "Each job's stderr to its own file: its CSV's path with .csv replaced by .log");
+  cmd->add_flag("--keep-going", options.keep_going,
+                "Run the good lines even if some are bad: each bad line is a job that exits 2 "
+                "without running (its message in its --logs log, its line in --status)");
   cmd->add_flag("--dry-run", options.dry_run,
                 "Check every line and run nothing: print 'LINE INPUT_HASH OUTPUT' per good job "
                 "(the input_hash its --summary would hold); the bad lines on stderr, exit 2");
@@ -168,7 +181,7 @@ ExitCode batch_command(const BatchOptions& options) {
   const JobFile file = read_jobs(options.jobs_path, options);
   const std::vector<Job>& jobs = file.jobs;
   if (options.dry_run) print_plan(jobs);
-  if (!file.problems.empty()) {
+  if (!file.problems.empty() && (!options.keep_going || options.dry_run || file.batch_problem)) {
     const std::size_t shown =
         options.dry_run ? file.problems.size() : std::min(file.problems.size(), kProblemsShown);
     for (std::size_t i = 0; i < shown; ++i) {

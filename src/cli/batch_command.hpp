@@ -27,6 +27,7 @@ struct BatchOptions {
   bool quiet = false;       // -q: as -q on every job, and no batch summary line
   std::string status_path;  // --status: one line "LINE EXIT OUTPUT" per finished job ("": none)
   bool logs = false;        // --logs: each job's stderr to its output path, .csv -> .log
+  bool keep_going = false;  // --keep-going: a bad line is a job that exits 2; the others run
   bool dry_run = false;     // --dry-run: check every line, print "LINE INPUT_HASH OUTPUT", run none
 };
 

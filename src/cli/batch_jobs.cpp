@@ -1,22 +1,21 @@
 #include "batch_jobs.hpp"
 
 #include <fmt/format.h>
-#include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
-#include <cerrno>
-#include <cstring>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "run_arguments.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/io/file_identity.hpp"
 
 namespace tiltsim::cli {
 namespace {
 
-// What a path resolves to: the device and inode of the file, or, for a file not yet there, of its
-// directory and its name in it. Two paths with the same identity are the same file.
+// What a path resolves to (io/file_identity.hpp): the device and inode of the file, or, for a file
+// not yet there, of its real directory and its name in it. Two paths with one key are one file.
 struct FileKey {
   dev_t device = 0;
   ino_t inode = 0;
@@ -26,43 +25,29 @@ struct FileKey {
   }
 };
 
-struct Resolved {
-  FileKey key;
-  bool null_device = false;  // /dev/null (by its device number): written by any number of jobs
-};
-
-dev_t null_device_number() {
-  struct stat st {};
-  return ::stat("/dev/null", &st) == 0 && S_ISCHR(st.st_mode) ? st.st_rdev : dev_t(-1);
+// An output's key; nullopt for a character device (/dev/null: any number of jobs may write it, as
+// same_file() has it). Throws OutputError for an output that cannot be written.
+std::optional<FileKey> output_key(const std::string& path) {
+  const OutputIdentity id = output_identity(path);
+  if (id.kind == OutputKind::kSpecial && id.character_device) return std::nullopt;
+  return FileKey{id.file.device, id.file.inode, id.kind == OutputKind::kNew ? id.name : ""};
 }
 
-// Throws InputError when neither the file nor its directory exists.
-Resolved resolve(const std::string& path, const char* option) {
-  Resolved r;
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
-    r.key = {st.st_dev, st.st_ino, ""};
-    r.null_device = S_ISCHR(st.st_mode) && st.st_rdev == null_device_number();
-    return r;
-  }
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-    throw InputError(fmt::format("{}: {}: its directory {} does not exist", option, path, dir));
-  }
-  r.key = {st.st_dev, st.st_ino, name};
-  return r;
+std::optional<FileKey> input_key(const std::string& path) {
+  const std::optional<FileIdentity> id = file_identity(path);
+  if (!id) return std::nullopt;
+  return FileKey{id->device, id->inode, ""};
 }
 
 }  // namespace
 
-Job parse_job(const std::string& text, long line, bool quiet) {
+namespace {
+
+// Fills `job` from the line as far as it is good; throws InputError at the first problem.
+void parse_and_check(const std::string& text, Job& job) {
   CLI::App app{"one batch job: the arguments of tiltsim run"};
   RunArguments args;
   add_run_options(app, args);
-  Job job;
-  job.line = line;
   try {
     app.parse(text, false);
   } catch (const CLI::CallForHelp&) {
@@ -74,11 +59,25 @@ Job parse_job(const std::string& text, long line, bool quiet) {
   } catch (const CLI::ParseError& e) {
     throw InputError(e.what());
   }
+  job.options = args.options;
   job.options = finish_run_options(args);
   if (job.options.output_path == "-") {
     throw InputError("--output: a batch job cannot write its CSV to stdout (give a file)");
   }
   job.output = check_run(job.options).output;
+}
+
+}  // namespace
+
+Job parse_job(const std::string& text, long line, bool quiet) {
+  Job job;
+  job.line = line;
+  try {
+    parse_and_check(text, job);
+  } catch (const InputError& e) {
+    job.problem = e.what();
+    if (job.options.output_path != "-") job.output = job.options.output_path;
+  }
   if (quiet) job.options.quiet = true;
   job.options.progress = false;  // the workers share stderr
   return job;
@@ -90,27 +89,29 @@ std::string log_path(const Job& job) {
   return (csv ? out.substr(0, out.size() - 4) : out) + ".log";
 }
 
-std::vector<std::string> output_clashes(const std::string& jobs_path, const std::vector<Job>& jobs,
-                                        bool logs, const std::string& status_path) {
+std::vector<Clash> output_clashes(const std::string& jobs_path, const std::vector<Job>& jobs,
+                                  bool logs, const std::string& status_path) {
   struct Owner {
     long line;  // 0: the batch itself (the jobs file, --status)
     std::string what;
     bool read;  // an input (the jobs file, a scenario), not an output
   };
-  std::vector<std::string> clashes;
+  std::vector<Clash> clashes;
   std::map<FileKey, Owner> owners;  // every file read or written, by identity
   auto claim = [&](long line, const char* option, const std::string& path, bool read) {
-    Resolved r;
+    std::optional<FileKey> key;
     try {
-      r = resolve(path, option);
-    } catch (const InputError& e) {
-      // An input is there (it was read); --status is opened, with its own message, later.
-      if (line > 0) clashes.push_back(fmt::format("{}:{}:1: {}", jobs_path, line, e.what()));
+      key = read ? input_key(path) : output_key(path);
+    } catch (const OutputError& e) {
+      // --status is opened, with its own message, before the jobs run.
+      if (line > 0)
+        clashes.push_back(
+            {line, fmt::format("{}:{}:1: {}: {}", jobs_path, line, option, e.what())});
       return;
     }
-    if (r.null_device) return;
+    if (!key) return;
     const std::string what = fmt::format("{} {}", option, path);
-    const auto [it, fresh] = owners.emplace(r.key, Owner{line, what, read});
+    const auto [it, fresh] = owners.emplace(*key, Owner{line, what, read});
     if (fresh || read) return;
     const Owner& first = it->second;
     const std::string by = first.line == 0 ? fmt::format("the batch ({})", first.what)
@@ -118,15 +119,18 @@ std::vector<std::string> output_clashes(const std::string& jobs_path, const std:
                                ? fmt::format("this line's {}", first.what)
                                : fmt::format("line {} ({})", first.line, first.what);
     const std::string where = line > 0 ? fmt::format("{}:{}:1", jobs_path, line) : jobs_path;
-    clashes.push_back(fmt::format("{}: {}: {} is also {} by {}", where, option, path,
-                                  first.read ? "read" : "written", by));
+    clashes.push_back({line, fmt::format("{}: {}: {} is also {} by {}", where, option, path,
+                                         first.read ? "read" : "written", by)});
   };
   // What is read first: the jobs file and the scenarios (an output onto one of them would change
   // the input of a later job, or of a rerun).
   claim(0, "jobs file", jobs_path, true);
-  for (const Job& job : jobs) claim(job.line, "scenario", job.options.scenario_path, true);
+  for (const Job& job : jobs) {
+    if (job.problem.empty()) claim(job.line, "scenario", job.options.scenario_path, true);
+  }
   if (!status_path.empty()) claim(0, "--status", status_path, false);
   for (const Job& job : jobs) {
+    if (!job.problem.empty()) continue;
     claim(job.line, "--output", job.output, false);
     if (!job.options.summary_path.empty())
       claim(job.line, "--summary", job.options.summary_path, false);

@@ -17,10 +17,14 @@ struct Job {
   long line = 0;  // 1-based line in the jobs file
   RunOptions options;
   std::string output;  // the CSV it writes: -o, else <scenario name>.csv as `tiltsim run` names it
+  // With --keep-going, a bad line is kept as a job that does not run: its located message (and
+  // `output` as far as the line gives it: -o, else empty).
+  std::string problem;
 };
 
-// One job from the text of its line, checked as above (except against other jobs). Throws
-// InputError with the problem, unlocated (the caller prefixes "JOBS:LINE:1: "). `quiet`: as -q.
+// One job from the text of its line, checked as above (except against other jobs); a bad line
+// gives a job whose `problem` says why, unlocated (the caller prefixes "JOBS:LINE:1: ").
+// `quiet`: as -q.
 Job parse_job(const std::string& text, long line, bool quiet);
 
 // The job's log with --logs: its CSV's path with ".csv" replaced by ".log" (".log" appended to any
@@ -31,7 +35,11 @@ std::string log_path(const Job& job);
 // job's scenario: one located message per clash, "JOBS:LINE:1: OPTION: PATH is also written by
 // line M (OPTION PATH)". `logs`: --logs (each job's log counts); `status_path`: --status ("":
 // none).
-std::vector<std::string> output_clashes(const std::string& jobs_path, const std::vector<Job>& jobs,
-                                        bool logs, const std::string& status_path);
+struct Clash {
+  long line;  // the job's line; 0: the batch's own files (the jobs file, --status)
+  std::string message;
+};
+std::vector<Clash> output_clashes(const std::string& jobs_path, const std::vector<Job>& jobs,
+                                  bool logs, const std::string& status_path);
 
 }  // namespace tiltsim::cli

@@ -54,7 +54,7 @@ expect_exit "-q: all ok" 0 "$T" batch "$WORK/jobs.txt" -q
 check "-q: stderr empty" [ ! -s "$WORK/err" ]
 check "-q: the CSVs are still written" same_as_run
 
-# A failing job (exit 1) and a job with a bad override value (exit 2, found when it loads): the
+# With --keep-going, a failing job (exit 1) and a job with a bad override value (exit 2): the
 # other jobs complete, each failure is reported with its line, and the batch exits with the larger.
 cat >"$WORK/mixed.txt" <<JOBS
 $S/roll_hover.yaml -o $WORK/m1.csv
@@ -62,7 +62,7 @@ $NG -o $WORK/m2.csv --set gains.kp_theta=200000
 $S/roll_hover.yaml -o $WORK/m3.csv --set gains.kp_phi=-1
 $S/hover.yaml -o $WORK/m4.csv
 JOBS
-expect_exit "mixed: exit 2 (the largest)" 2 "$T" batch "$WORK/mixed.txt" -j 2
+expect_exit "mixed: exit 2 (the largest)" 2 "$T" batch "$WORK/mixed.txt" -j 2 --keep-going
 check "mixed: the good jobs' CSVs" test -s "$WORK/m1.csv" -a -s "$WORK/m4.csv"
 check "mixed: the failed run keeps its rows" test -s "$WORK/m2.csv"
 check "mixed: no CSV for the bad-input job" test ! -e "$WORK/m3.csv"
@@ -76,7 +76,7 @@ expect_exit "a failed run only: exit 1" 1 "$T" batch "$WORK/fail.txt"
 # --status FILE: a line "LINE EXIT OUTPUT" per finished job (ok, diverged, bad input); --logs: each
 # job's stderr beside its CSV (.csv -> .log), the failures still named on the batch's stderr.
 rm -f "$WORK"/m[1-4].csv
-expect_exit "--status --logs: mixed, exit 2" 2 "$T" batch "$WORK/mixed.txt" -j 2 --status "$WORK/mixed.status" --logs
+expect_exit "--status --logs: mixed, exit 2" 2 "$T" batch "$WORK/mixed.txt" -j 2 --keep-going --status "$WORK/mixed.status" --logs
 check "--status: one line per job: line, exit code, output" \
   [ "$(sort -n "$WORK/mixed.status")" = "1 0 $WORK/m1.csv"$'\n'"2 1 $WORK/m2.csv"$'\n'"3 2 $WORK/m3.csv"$'\n'"4 0 $WORK/m4.csv" ]
 check "--status: the CSVs are written as without it" test -s "$WORK/m1.csv" -a -s "$WORK/m2.csv" -a -s "$WORK/m4.csv"

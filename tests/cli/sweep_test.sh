@@ -119,7 +119,7 @@ check "--chunks: sizes 2 2 1 1 (differ by at most one)" \
   [ "$(for k in 1 2 3 4; do wc -l <"$C/chunks/$k.txt"; done | tr '\n' ' ')" = "2 2 1 1 " ]
 check "--chunks: together, the batch list in grid order" cmp <(cat "$C"/chunks/{1,2,3,4}.txt) "$C/batch.txt"
 check "--chunks: chunks.txt has one tiltsim batch line per chunk, one worker each" \
-  [ "$(grep -c "^'$TILTSIM' batch '$C/chunks/[1-4].txt' -j 1 -q --status '$C/chunks/[1-4].status' --logs$" "$C/chunks.txt")" = 4 ]
+  [ "$(grep -c "^'$TILTSIM' batch '$C/chunks/[1-4].txt' -j 1 -q --status '$C/chunks/[1-4].status' --logs --keep-going$" "$C/chunks.txt")" = 4 ]
 run_chunk() { (cd "$WORK" && sed -n "${1}p" "$C/chunks.txt" | bash) 2>>"$WORK/chunks.err"; }
 codes=""
 for k in 1 2; do run_chunk "$k"; codes+="$? "; done
