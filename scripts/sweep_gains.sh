@@ -12,22 +12,25 @@
 #   pending.txt   the lines of jobs.txt whose run is not complete (when this script ends)
 #   batch.txt     the runs to do when the script started, as a `tiltsim batch` jobs file
 #   runs/NAME.csv, NAME.summary.csv, NAME.yaml (effective configuration), NAME.log (stderr),
-#   NAME.exit     (the run's exit code; its presence marks the run complete)
+#   NAME.exit     (the run's exit code; with its summary, what tells a complete run, below)
 #   summary.csv   one row per run, in grid order: the swept keys (full dotted names), exit_code,
 #                 then the fields of `tiltsim run --summary` (empty for a run that wrote none)
 #
-# Runs the runs to do with `tiltsim batch DIR/batch.txt -j N --status DIR/batch.status --logs`
-# (N workers, default: all cores): one process start per worker, not per run. batch.status gets a
-# line per run as it ends, so a sweep that was interrupted (killed, the machine rebooted) knows on
-# its next start which runs finished. A rerun skips complete runs (exit code 0, 1 or 2 recorded); a
-# failing run is recorded with its exit code and never stops the sweep.
+# Runs the runs to do with `tiltsim batch DIR/batch.txt -j N --status DIR/batch.status --logs
+# --keep-going` (N workers, default: all cores): one process start per worker, not per run.
+# batch.status gets a line per run as it ends, so a sweep that was interrupted (killed, the
+# machine rebooted) knows on its next start which runs finished. A failing run is recorded with
+# its exit code and never stops the sweep. A rerun skips complete runs: exit 0 or 1 with a summary
+# whose diverged agrees and whose input_hash is the one `tiltsim batch --dry-run` gives the run
+# now (else stale: redone), CSV and configuration not empty; or exit 2 for a line still refused.
+# Anything else (exit 3, a signal, an empty or missing summary, CSV or log: a full disk) is redone.
 # --no-run: write jobs.txt and pending.txt and collect summary.csv from the complete runs; run
 # nothing (use after running jobs.txt or the chunks elsewhere).
 # --chunks C: as --no-run, and also split the runs to do into C `tiltsim batch` jobs files (fewer
 # when fewer runs are to do), consecutive runs in grid order, sizes differing by at most one:
 #   chunks/K.txt  chunk K (K = 1..C), a `tiltsim batch` jobs file
 #   chunks.txt    line K: the shell command that runs chunk K in one process (on -j N workers,
-#                 default 1) with `--status chunks/K.status --logs`; its exit code is the batch's
+#                 default 1) with `--status chunks/K.status --logs --keep-going`; exit: the batch's
 #                 (the largest of its runs')
 #   e.g. in a Slurm array task: sed -n "${SLURM_ARRAY_TASK_ID}p" DIR/chunks.txt | bash
 #   or over ssh:                parallel --sshloginfile nodes.txt < DIR/chunks.txt
@@ -38,7 +41,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/tiltsim_bin.sh"
 
-usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "sweep_gains: error: $*" >&2; exit 2; }
 
 scenario="" outdir="" jobs="" no_run=0 chunks=""

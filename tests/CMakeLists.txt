@@ -10,10 +10,12 @@ add_executable(tiltsim_tests
   unit/config/test_loader.cpp
   unit/config/test_loader_text.cpp
   unit/config/test_model_keys.cpp
+  unit/config/test_input_hash.cpp
   unit/config/test_overrides.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
   unit/core/test_enum_names.cpp
+  unit/core/test_fnv1a.cpp
   unit/core/test_frames.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp

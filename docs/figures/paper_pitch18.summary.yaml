@@ -8,6 +8,7 @@ t_end_s: 12
 diverged: false
 diverged_t_s: null
 diverged_variable: null
+input_hash: "dd32b41f6ab722a3"
 final_position_error_m: 0.056857640988161484
 rms_position_error_m: 0.04877039205183175
 max_position_error_m: 0.08432731584212176

@@ -81,3 +81,17 @@ TEST_CASE("YAML, JSON and CSV renderings of a closed-loop and a failed open-loop
   CHECK(fjson.find("\"diverged_variable\": \"v\\\"z\"") != std::string::npos);
   CHECK(fjson.find("\"final_position_error_m\": null") != std::string::npos);
 }
+
+TEST_CASE("input_hash: in every summary, null unless the caller gives it") {
+  const auto without = tiltsim::run_summary_fields(scenario_named("a"), closed_loop_result(), 1.5);
+  const auto with = tiltsim::run_summary_fields(scenario_named("a"), closed_loop_result(), 1.5,
+                                                "0123456789abcdef");
+  const std::string yaml_without =
+      tiltsim::format_run_summary(without, tiltsim::SummaryFormat::kYaml);
+  const std::string yaml_with = tiltsim::format_run_summary(with, tiltsim::SummaryFormat::kYaml);
+  CHECK(yaml_without.find("\ninput_hash: null\n") != std::string::npos);
+  CHECK(yaml_with.find("\ninput_hash: \"0123456789abcdef\"\n") != std::string::npos);
+  const std::string csv = tiltsim::format_run_summary(with, tiltsim::SummaryFormat::kCsv);
+  CHECK(csv.find(",diverged_variable,input_hash,") != std::string::npos);
+  CHECK(csv.find(",0123456789abcdef,") != std::string::npos);
+}
