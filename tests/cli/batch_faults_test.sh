@@ -178,4 +178,25 @@ sed -i 's/dt: 0.001,/dt: 0.002,/' tree/scenarios/hover.yaml
 check "sweep: resume after the scenario changed" sweep
 expect_in "sweep: the scenario edit makes them stale" sweep.out "3 runs (3 to do, 0 complete)"
 
+# 10. A run that failed in the simulation (exit 1, its summary says diverged) is done; with its log
+# or its summary row lost (a full disk), it is redone.
+F="$WORK/diverging"
+fgrid=(gains.kp_theta=2000,200000 sim.duration=1.3)
+fsweep() { TILTSIM="$T" "$SWEEP" "$ROOT/tests/data/paper_pitch18_no_ground.yaml" -o "$F" -j 2 "${fgrid[@]}" >sweep.out 2>&1; }
+div="$F/runs/gains.kp_theta=200000__sim.duration=1.3"
+fsweep
+check "diverging: the sweep records exit 1" [ "$(cat "$div.exit")" = 1 ]
+expect_in "diverging: its summary says diverged" "$div.summary.csv" ",true,"
+check "diverging: rerun" fsweep
+expect_in "diverging: a diverged run counts as done" sweep.out "2 runs (0 to do, 2 complete)"
+: >"$div.log"
+check "diverging: rerun after its log was emptied" fsweep
+expect_in "diverging: the run with the empty log is redone" sweep.out "2 runs (1 to do, 1 complete)"
+expect_in "diverging: its log says why again" "$div.log" "run failed at t = "
+head -n 1 "$div.summary.csv" >"$F/header" && mv "$F/header" "$div.summary.csv"
+check "diverging: rerun after its summary lost its row" fsweep
+expect_in "diverging: the run without a summary row is redone" sweep.out "2 runs (1 to do, 1 complete)"
+check "diverging: the summary row is back" [ "$(wc -l <"$div.summary.csv")" = 2 ]
+check "diverging: summary.csv: exit codes 0 and 1" [ "$(cut -d, -f3 "$F/summary.csv" | tail -n +2 | tr '\n' ' ')" = "0 1 " ]
+
 finish
