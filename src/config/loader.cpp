@@ -37,11 +37,15 @@ double schedule_time(const YamlValue& v, const config::KeySpec& spec, const doub
 // ---- sub-files -----------------------------------------------------------------------------
 
 // The `key` section of the scenario: the one an override resolved, else the inline map or the file
-// the entry names (scenario_document.hpp). Takes the key from `m` either way.
-YamlValue section(const ScenarioDocument& doc, SectionReader& m, const std::string& key) {
+// the entry names (scenario_document.hpp). Takes the key from `m` either way. Adds the file the
+// section was read from to `input_files` (when not null) unless it is the scenario itself.
+YamlValue section(const ScenarioDocument& doc, SectionReader& m, const std::string& key,
+                  std::vector<std::string>* input_files) {
   const YamlValue entry = m.take(key);
   const std::optional<YamlValue>& resolved = key == "vehicle" ? doc.vehicle : doc.gains;
-  return resolved ? *resolved : load_section(entry, doc.root.file);
+  YamlValue value = resolved ? *resolved : load_section(entry, doc.root.file);
+  if (input_files != nullptr && value.file != doc.root.file) input_files->push_back(value.file);
+  return value;
 }
 
 // ---- sections ------------------------------------------------------------------------------
@@ -217,12 +221,12 @@ OpenLoop read_open_loop(const YamlValue& value) {
   return open_loop;
 }
 
-Scenario read_scenario_tree(const ScenarioDocument& doc) {
+Scenario read_scenario_tree(const ScenarioDocument& doc, std::vector<std::string>* input_files) {
   const YamlValue& root = doc.root;
   SectionReader m(root, config::kScenarioSection);
   Scenario s;
   s.name = std::filesystem::path(root.file).stem().string();
-  s.vehicle = read_vehicle(section(doc, m, "vehicle"));
+  s.vehicle = read_vehicle(section(doc, m, "vehicle", input_files));
   s.sim = read_sim(m.take("sim"));
   if (m.has("output")) s.output = read_output(m.take("output"));
   if (m.has("initial")) {
@@ -252,7 +256,7 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
       root.fail("missing required key: 'reference' and 'gains' (closed loop) or 'open_loop'");
     }
     ClosedLoop c;
-    c.gains = read_gains(section(doc, m, "gains"));
+    c.gains = read_gains(section(doc, m, "gains", input_files));
     if (m.has("controller")) c.hover = read_controller(m.take("controller"));
     const YamlValue reference = m.take("reference");
     c.reference = read_reference(reference);
@@ -272,9 +276,10 @@ ScenarioDocument load_scenario_document(const std::string& path,
   return doc;
 }
 
-Scenario read_scenario(const ScenarioDocument& doc) {
+Scenario read_scenario(const ScenarioDocument& doc, std::vector<std::string>* input_files) {
+  if (input_files != nullptr) input_files->assign({doc.root.file});
   try {
-    return read_scenario_tree(doc);
+    return read_scenario_tree(doc, input_files);
   } catch (const KeyPathError& e) {
     if (doc.overrides.empty()) throw;
     throw attribute_error(e, doc.overrides);
@@ -283,6 +288,13 @@ Scenario read_scenario(const ScenarioDocument& doc) {
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   return read_scenario(load_scenario_document(path, overrides));
+}
+
+LoadedScenario load_scenario_and_inputs(const std::string& path,
+                                        const std::vector<Override>& overrides) {
+  LoadedScenario loaded;
+  loaded.scenario = read_scenario(load_scenario_document(path, overrides), &loaded.input_files);
+  return loaded;
 }
 
 std::string effective_config_yaml(const std::string& path, const std::vector<Override>& overrides,

@@ -25,10 +25,12 @@ struct ScenarioDocument {
 ScenarioDocument load_scenario_document(const std::string& path);
 
 // The file's tree with `overrides` applied (applied_overrides.hpp), and its validation by the
-// strict loader: the two halves of load_scenario (loader.cpp).
+// strict loader: the two halves of load_scenario (loader.cpp). `input_files` (when not null)
+// receives the files read: the scenario's, then its vehicle and gains files.
 ScenarioDocument load_scenario_document(const std::string& path,
                                         const std::vector<Override>& overrides);
-Scenario read_scenario(const ScenarioDocument& doc);
+Scenario read_scenario(const ScenarioDocument& doc,
+                       std::vector<std::string>* input_files = nullptr);
 
 // Names of the sections that may be a file path: "vehicle", "gains".
 bool is_includable_section(const std::string& key);

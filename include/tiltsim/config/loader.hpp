@@ -20,6 +20,16 @@ namespace tiltsim {
 // name its argument instead of a file position: "--set sim.dt=-1: sim.dt: must be > 0 (got -1)".
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
 
+// load_scenario, and the files it read: the scenario file first, then the vehicle and gains files
+// it names (an inline section reads none), as opened (relative to the working directory). Outputs
+// are checked against them (file_identity.hpp) so that a run cannot overwrite its own input.
+struct LoadedScenario {
+  Scenario scenario;
+  std::vector<std::string> input_files;
+};
+LoadedScenario load_scenario_and_inputs(const std::string& path,
+                                        const std::vector<Override>& overrides = {});
+
 // The effective configuration of `path` with `overrides`: the scenario with its vehicle and gains
 // sections inlined, as YAML text that loads into the same Scenario (same CSV bytes), each line of
 // `header_comment` first as a "# " comment. Throws InputError like load_scenario.
