@@ -6,11 +6,13 @@
 #include <cstdio>
 
 #include "help_text.hpp"
+#include "signal_cleanup.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/envelope_csv.hpp"
+#include "tiltsim/io/file_identity.hpp"
 #include "tiltsim/io/output_file.hpp"
 
 namespace tiltsim::cli {
@@ -48,8 +50,12 @@ ExitCode envelope_command(const EnvelopeOptions& options) {
   EnvelopeGrid grid;
   grid.max_deg = options.max_deg;
   grid.step_deg = options.step_deg;
+  // Checked before the grid is computed: the output may not be the vehicle file (exit 2).
+  check_outputs({{"-o", options.output_path}}, {{"the input", options.vehicle_path}});
   const std::vector<EnvelopePoint> points = compute_envelope(vehicle, grid, trim_limits(vehicle));
+  SignalCleanup cleanup;  // declared first, so disarmed only after `file` removed its temporary
   OutputFile file(options.output_path);  // one that cannot be opened: OutputError, kBadInput
+  cleanup.arm(file.temp_path());
   try {
     CsvWriter writer(file.get(), options.output_path);
     write_envelope(points, writer);

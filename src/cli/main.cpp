@@ -14,12 +14,14 @@
 #include "run_arguments.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
+#include "signal_cleanup.hpp"
 #include "tiltsim/core/version.hpp"
 #include "trim_command.hpp"
 #include "validate_command.hpp"
 
 int main(int argc, char** argv) {
   namespace cli = tiltsim::cli;
+  cli::ignore_file_size_signal();  // `ulimit -f`: a reported write error, not a silent death
   // Named "tiltsim" whatever argv[0] is, so that every usage line reads "tiltsim COMMAND ...".
   CLI::App app{"tiltsim - batch simulator of the single-axis tilting-rotor quadcopter", "tiltsim"};
   app.set_version_flag("--version", std::string("tiltsim ") + tiltsim::kVersion);

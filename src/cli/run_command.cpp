@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include "help_text.hpp"
 #include "progress.hpp"
@@ -13,6 +15,7 @@
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/version.hpp"
 #include "tiltsim/io/csv_writer.hpp"
+#include "tiltsim/io/file_identity.hpp"
 #include "tiltsim/io/output_estimate.hpp"
 #include "tiltsim/io/output_file.hpp"
 #include "tiltsim/io/run_summary.hpp"
@@ -25,13 +28,36 @@
 namespace tiltsim::cli {
 namespace {
 
-// Writes `text` to `path` atomically (OutputFile); throws OutputError.
-void write_file(const std::string& path, const std::string& text) {
-  OutputFile file(path);
+// Writes `text` into `file` and commits it, its temporary removed on a signal; throws OutputError.
+void write_text(OutputFile& file, const std::string& text, SignalCleanup& cleanup) {
+  cleanup.arm(file.temp_path());
   if (std::fwrite(text.data(), 1, text.size(), file.get()) != text.size()) {
-    throw OutputError(fmt::format("{}: write failed", path));
+    throw OutputError(fmt::format("{}: write failed: {}", file.path(), std::strerror(errno)));
   }
   file.commit();
+  cleanup.release(file.temp_path());
+}
+
+// Writes `text` to `path` atomically (OutputFile); throws OutputError.
+void write_file(const std::string& path, const std::string& text, SignalCleanup& cleanup) {
+  OutputFile file(path);
+  write_text(file, text, cleanup);
+}
+
+// Every file the run writes, checked against each other and against every file it read
+// (file_identity.hpp) before anything is written: exit 2 for a clash.
+void check_run_outputs(const RunOptions& options, const std::string& out,
+                       const std::vector<std::string>& input_files) {
+  std::vector<NamedPath> outputs = {{options.output_path.empty() ? "the output" : "-o", out}};
+  if (!options.summary_path.empty()) outputs.push_back({"--summary", options.summary_path});
+  if (!options.dump_config_path.empty()) {
+    outputs.push_back({"--dump-config", options.dump_config_path});
+  }
+  std::vector<NamedPath> inputs;
+  for (std::size_t i = 0; i < input_files.size(); ++i) {
+    inputs.push_back({i == 0 ? "the scenario" : "the input file", input_files[i]});
+  }
+  check_outputs(outputs, inputs);
 }
 
 std::vector<std::string> dump_header(const RunOptions& options) {
@@ -87,19 +113,27 @@ ExitCode run(const RunOptions& options) {
                                    enum_name_list(kSummaryFormatExtensions, ", ", " or ")));
     }
   }
-  const Scenario scenario = load_scenario(options.scenario_path, options.overrides);
+  const LoadedScenario loaded = load_scenario_and_inputs(options.scenario_path, options.overrides);
+  const Scenario& scenario = loaded.scenario;
   for (const std::string& warning : actuator_step_warnings(
            scenario.vehicle.actuators, scenario.sim.dt, scenario.sim.integrator)) {
     std::fprintf(stderr, "tiltsim: warning: %s\n", warning.c_str());
   }
   const std::string out =
       options.output_path.empty() ? scenario.name + ".csv" : options.output_path;
+  check_run_outputs(options, out, loaded.input_files);
   warn_if_large(scenario, out);
   SignalCleanup cleanup;  // declared first, so disarmed only after `file` removed its temporary
   if (!options.dump_config_path.empty()) {
-    write_file(
-        options.dump_config_path,
-        effective_config_yaml(options.scenario_path, options.overrides, dump_header(options)));
+    const std::string text =
+        effective_config_yaml(options.scenario_path, options.overrides, dump_header(options));
+    OutputFile dump(options.dump_config_path);  // one that cannot be opened: OutputError, exit 2
+    try {
+      write_text(dump, text, cleanup);
+    } catch (const OutputError& e) {  // opened, but writing failed (disk full, ...): exit 1
+      std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
+      return ExitCode::kFailure;
+    }
   }
   OutputFile file(out);
   cleanup.arm(file.temp_path());
@@ -116,10 +150,12 @@ ExitCode run(const RunOptions& options) {
     progress.clear();
     writer.flush();
     file.commit();
+    cleanup.release(file.temp_path());
     if (summary_format) {
       write_file(
           options.summary_path,
-          format_run_summary(run_summary_fields(scenario, result, wall_time), *summary_format));
+          format_run_summary(run_summary_fields(scenario, result, wall_time), *summary_format),
+          cleanup);
     }
     if (!options.quiet) print_summary(scenario, result, out);
     if (result.failure) {

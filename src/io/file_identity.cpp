@@ -9,6 +9,7 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <string_view>
 
 #include "file_path.hpp"
 #include "tiltsim/core/error.hpp"
@@ -79,20 +80,32 @@ OutputIdentity new_file(const std::string& path) {
   return id;
 }
 
-OutputIdentity standard_output() {
+OutputIdentity process_file(const std::string& path, int fd) {
   struct stat info {};
-  if (::fstat(STDOUT_FILENO, &info) != 0) {
-    throw OutputError(fmt::format("standard output: cannot write: {}", std::strerror(errno)));
-  }
+  if (::fstat(fd, &info) != 0) refuse(path, std::strerror(errno));
   OutputIdentity id;
   id.kind = OutputKind::kSpecial;
-  id.real_path = "-";
+  id.real_path = path;
   id.file = identity_of(info);
   id.character_device = S_ISCHR(info.st_mode);
   return id;
 }
 
 }  // namespace
+
+int process_descriptor(const std::string& path) {
+  if (path == "-" || path == "/dev/stdout") return STDOUT_FILENO;
+  if (path == "/dev/stderr") return STDERR_FILENO;
+  for (const std::string_view prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+    if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = path.substr(prefix.size());
+    if (digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) {
+      return -1;
+    }
+    return std::stoi(digits);
+  }
+  return -1;
+}
 
 std::optional<FileIdentity> file_identity(const std::string& path) {
   struct stat info {};
@@ -101,7 +114,7 @@ std::optional<FileIdentity> file_identity(const std::string& path) {
 }
 
 OutputIdentity output_identity(const std::string& path) {
-  if (path == "-") return standard_output();
+  if (const int fd = process_descriptor(path); fd >= 0) return process_file(path, fd);
   if (path.empty()) refuse(path, std::strerror(ENOENT));
   struct stat link {};
   if (::lstat(path.c_str(), &link) != 0) {
@@ -113,7 +126,12 @@ OutputIdentity output_identity(const std::string& path) {
     struct stat target {};
     if (::stat(path.c_str(), &target) != 0) {
       if (errno != ENOENT) refuse(path, std::strerror(errno));
-      refuse(path, "a symbolic link to a file that does not exist");
+      char target_path[PATH_MAX + 1];
+      const ssize_t n = ::readlink(path.c_str(), target_path, PATH_MAX);
+      const std::string names = n > 0 ? std::string(target_path, static_cast<std::size_t>(n)) : "";
+      refuse(path, fmt::format("a symbolic link to {}, which does not exist (tiltsim does not "
+                               "create files through a dangling link)",
+                               names));
     }
   }
   Descriptor file(::open(path.c_str(), O_PATH | O_CLOEXEC));
@@ -143,6 +161,35 @@ bool same_file(const OutputIdentity& a, const OutputIdentity& b) {
 bool same_file(const OutputIdentity& output, const FileIdentity& input) {
   if (output.character_device || output.kind == OutputKind::kNew) return false;
   return output.file == input;
+}
+
+namespace {
+std::string spelled(const NamedPath& p) {
+  return p.option.empty() ? p.path : p.option + " " + p.path;
+}
+}  // namespace
+
+std::vector<OutputIdentity> check_outputs(const std::vector<NamedPath>& outputs,
+                                          const std::vector<NamedPath>& inputs) {
+  std::vector<OutputIdentity> ids;
+  ids.reserve(outputs.size());
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    ids.push_back(output_identity(outputs[i].path));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (same_file(ids[j], ids[i])) {
+        throw OutputError(fmt::format("{} and {} are the same file ({}): each output needs its own",
+                                      spelled(outputs[j]), spelled(outputs[i]), ids[j].real_path));
+      }
+    }
+    for (const NamedPath& input : inputs) {
+      const std::optional<FileIdentity> id = file_identity(input.path);
+      if (id && same_file(ids[i], *id)) {
+        throw OutputError(fmt::format("{} would overwrite {} ({})", spelled(outputs[i]),
+                                      spelled(input), ids[i].real_path));
+      }
+    }
+  }
+  return ids;
 }
 
 }  // namespace tiltsim

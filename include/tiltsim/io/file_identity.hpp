@@ -5,7 +5,9 @@
 // An output path resolves as OutputFile writes it (output_file.hpp):
 //   - an existing regular file, symbolic links followed: that file (kExisting, its own identity);
 //   - a name that does not exist yet: (its real directory's identity, its final name) (kNew);
-//   - a character device (/dev/null), a named pipe, a socket, or "-" (standard output): the
+//   - "-" (standard output), "/dev/stdout", "/dev/stderr", "/dev/fd/N", "/proc/self/fd/N": that
+//     descriptor of the process, whatever it is open on (kSpecial, written directly);
+//   - a character device (/dev/null), a named pipe or a socket: the
 //     special file itself (kSpecial); only a character device may be shared by several outputs
 //     (writing /dev/null twice is harmless, two writers on one pipe interleave);
 //   - refused with OutputError ("PATH: cannot open for writing: REASON"): a directory, a missing
@@ -19,6 +21,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tiltsim {
 
@@ -49,6 +52,10 @@ struct OutputIdentity {
   bool character_device = false;  // kSpecial only: may be shared by several outputs
 };
 
+// The descriptor a path names when it is one of the process's own ("-" and "/dev/stdout" -> 1,
+// "/dev/stderr" -> 2, "/dev/fd/N", "/proc/self/fd/N" -> N); -1 otherwise.
+int process_descriptor(const std::string& path);
+
 // Resolves an output path ("-" is standard output); throws OutputError.
 OutputIdentity output_identity(const std::string& path);
 
@@ -56,5 +63,21 @@ OutputIdentity output_identity(const std::string& path);
 bool same_file(const OutputIdentity& a, const OutputIdentity& b);
 // True when writing `output` would replace or write into the input file `input`.
 bool same_file(const OutputIdentity& output, const FileIdentity& input);
+
+// A path and how messages name it: {"-o", "a.csv"} reads "-o a.csv"; an empty option reads as
+// the path alone ("the input scenarios/x.yaml").
+struct NamedPath {
+  std::string option;  // "-o", "--summary", ... or a phrase: "the input"
+  std::string path;
+};
+
+// Resolves every output of one command and checks, before anything runs, that no two reach the
+// same file (a character device excepted) and that none reaches one of `inputs`. Returns the
+// outputs' identities in order; throws OutputError (exit 2, nothing written):
+//   "-o a.csv and --summary ./a.csv are the same file (/abs/a.csv): each output needs its own"
+//   "-o x.yaml would overwrite the input x.yaml (/abs/x.yaml)"
+// and output_identity's refusals.
+std::vector<OutputIdentity> check_outputs(const std::vector<NamedPath>& outputs,
+                                          const std::vector<NamedPath>& inputs);
 
 }  // namespace tiltsim

@@ -84,9 +84,11 @@ TEST_CASE("directories, missing directories and dangling links are refused") {
                     missing + ": cannot open for writing: No such file or directory");
   const std::string dangling = d + "/dangling.csv";
   fs::create_symlink(dir.path / "nowhere.csv", dangling);
-  CHECK_THROWS_WITH(
-      output_identity(dangling),
-      dangling + ": cannot open for writing: a symbolic link to a file that does not exist");
+  CHECK_THROWS_WITH(output_identity(dangling),
+                    dangling + ": cannot open for writing: a symbolic link to " +
+                        (dir.path / "nowhere.csv").string() +
+                        ", which does not exist (tiltsim does not create files through a "
+                        "dangling link)");
   CHECK_FALSE(fs::exists(dir.path / "nowhere.csv"));
   CHECK(fs::is_symlink(dangling));
 }

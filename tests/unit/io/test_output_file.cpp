@@ -44,8 +44,11 @@ TEST_CASE("a regular output appears under its name only at commit") {
   ScratchDir dir;
   const fs::path out = dir.path / "out.csv";
   OutputFile file(out.string());
-  REQUIRE(file.temp_path() ==
-          out.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
+  // Beside the target, short, hidden, the pid then random letters (output_file.hpp).
+  const std::string prefix = ".tiltsim-" + std::to_string(static_cast<long>(::getpid())) + "-";
+  REQUIRE(fs::path(file.temp_path()).parent_path() == fs::canonical(dir.path));
+  REQUIRE(fs::path(file.temp_path()).filename().string().rfind(prefix, 0) == 0);
+  REQUIRE(fs::path(file.temp_path()).filename().string().size() == prefix.size() + 16);
   std::fputs("a,b\n", file.get());
   std::fflush(file.get());
   CHECK_FALSE(fs::exists(out));
@@ -90,4 +93,49 @@ TEST_CASE("a directory or a missing directory as target is refused at open") {
   CHECK_THROWS_WITH(OutputFile(missing),
                     missing + ": cannot open for writing: No such file or directory");
   CHECK(dir.entries() == 0);
+}
+
+TEST_CASE("two outputs of one name get different, unpredictable temporaries") {
+  ScratchDir dir;
+  const std::string out = (dir.path / "out.csv").string();
+  OutputFile a(out);
+  OutputFile b(out);
+  CHECK(a.temp_path() != b.temp_path());
+  CHECK(dir.entries() == 2);
+}
+
+TEST_CASE("a symbolic link is written through: the link stays, the target gets the bytes") {
+  ScratchDir dir;
+  fs::create_directory(dir.path / "real");
+  const fs::path target = dir.path / "real" / "target.csv";
+  { std::ofstream(target) << "old\n"; }
+  fs::permissions(target, fs::perms(0640));
+  const fs::path link = dir.path / "link.csv";
+  fs::create_symlink(target, link);
+  OutputFile file(link.string());
+  CHECK(fs::path(file.temp_path()).parent_path() == fs::canonical(dir.path / "real"));
+  std::fputs("new\n", file.get());
+  file.commit();
+  CHECK(fs::is_symlink(link));
+  CHECK(slurp(target) == "new\n");
+  CHECK(fs::status(target).permissions() == fs::perms(0640));  // the old mode kept
+  CHECK(dir.entries() == 2);                                   // real/ and link.csv
+}
+
+TEST_CASE("a 255-byte final name works (the temporary's name is short)") {
+  ScratchDir dir;
+  const fs::path out = dir.path / std::string(255, 'n');
+  OutputFile file(out.string());
+  std::fputs("x\n", file.get());
+  file.commit();
+  CHECK(slurp(out) == "x\n");
+}
+
+TEST_CASE("the process's own descriptors are duplicated, never replaced") {
+  // /dev/stderr is written through descriptor 2, whatever it is open on; nothing is created.
+  OutputFile file("/dev/stderr");
+  CHECK(file.temp_path().empty());
+  CHECK(file.identity().kind == OutputKind::kSpecial);
+  file.commit();
+  CHECK(fs::is_symlink("/dev/stderr"));
 }
