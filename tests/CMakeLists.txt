@@ -76,6 +76,10 @@ foreach(name set diff summary sweep plot progress batch)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 
+# Output files: clashes, links, temporaries, modes, devices, ulimit -f, signals (outputs_test.sh).
+add_test(NAME outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_test.sh $<TARGET_FILE:tiltsim>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Golden regression test per shipped scenario (tests/golden/settings.sh lists them and the tolerance).
 foreach(scenario hover roll_hover paper_pitch18 open_loop_climb)
   add_test(NAME golden_${scenario}

@@ -16,7 +16,7 @@
 # (so it would write CASE.csv there) and must:
 #   exit with 2; print every expected fragment on stderr, with FILE:LINE:COL unless "position:
 #   none"; print nothing on stdout; leave the scratch directory exactly as it was (no output
-#   file, no *.tmp.* partial file); finish within the time limit (timeout) and the memory limit
+#   file, no .tiltsim-* partial file); finish within the time limit (timeout) and the memory limit
 #   (ulimit -v, or ASan's hard_rss_limit_mb in a sanitizer build, whose shadow memory needs
 #   terabytes of address space).
 # It runs without CAP_DAC_OVERRIDE/CAP_DAC_READ_SEARCH when started as root (setpriv), so that

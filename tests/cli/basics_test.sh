@@ -18,7 +18,7 @@ OPEN_LOOP_HEADER='t,x,y,z,vx,vy,vz,roll_deg,pitch_deg,yaw_deg,p,q,r,w1,w2,w3,w4,
 
 first_line_is() { [ "$(head -n 1 "$2")" = "$1" ]; }
 line_count_is() { [ "$(wc -l <"$2")" -eq "$1" ]; }
-no_temporaries_in() { [ -z "$(find "$1" -maxdepth 1 -name '*.tmp.*' -print -quit)" ]; }
+no_temporaries_in() { [ -z "$(find "$1" -maxdepth 1 \( -name '*.tmp.*' -o -name '.tiltsim-*' \) -print -quit)" ]; }
 in_dir() { (cd "$1" && shift && "$@"); }  # in_dir DIR COMMAND...: runs COMMAND in DIR
 
 cd "$ROOT" || exit 2

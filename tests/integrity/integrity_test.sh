@@ -13,7 +13,8 @@ mkdir "$WORK/case" && cd "$WORK/case" || fatal "no scratch directory"
 # The run's stderr (err in the scratch directory), shown after a failed check.
 show_err() { [[ -f err ]] && sed 's/^/  stderr: /' err | head -c 3000; return 0; }
 exits() { [[ $rc -eq $1 ]]; }  # exits CODE: the last run's status ($rc) is CODE
-no_temporaries() { ! compgen -G "$1.tmp.*" >/dev/null; }
+# No temporary beside FILE: neither ".tiltsim-*" (output_file.hpp) nor the older "FILE.tmp.*".
+no_temporaries() { ! compgen -G "$(dirname "$1")/.tiltsim-*" >/dev/null && ! compgen -G "$1.tmp.*" >/dev/null; }
 
 # A scenario flying the paper's mission for DURATION seconds, writing every EVERY-th step.
 long_scenario() {  # NAME DURATION EVERY
@@ -22,19 +23,21 @@ long_scenario() {  # NAME DURATION EVERY
       "$source_dir/scenarios/paper_pitch18.yaml" >"$1"
 }
 
-# Starts a long run into out.csv, waits until its temporary holds rows, sends SIGNAL; sets rc (the
-# exit status) and pid. The run would take a while; it is stopped within a second of writing.
+# Starts a long run into out.csv, waits until its temporary (.tiltsim-PID-RANDOM) holds rows, sends
+# SIGNAL; sets rc (the exit status), pid and temp. The run would take a while; it is stopped within a second of writing.
 # Called in the main shell (not in $(...)), where job control leaves SIGINT at its default.
 interrupt_run() {  # SIGNAL
   long_scenario long.yaml 600.0 1
   "$tiltsim" run long.yaml -o out.csv 2>err &
   pid=$!
+  temp=""
   for ((i = 0; i < 600; ++i)); do
-    [[ -s out.csv.tmp.$pid ]] && break
+    temp=$(compgen -G ".tiltsim-$pid-*" | head -1)
+    [[ -n $temp && -s $temp ]] && break
     sleep 0.05
   done
-  [[ -s out.csv.tmp.$pid ]] || { kill -KILL "$pid"; fatal "the run never wrote out.csv.tmp.$pid"; }
-  ok "the run wrote its temporary out.csv.tmp.$pid"
+  [[ -n $temp && -s $temp ]] || { kill -KILL "$pid"; fatal "the run never wrote .tiltsim-$pid-*"; }
+  ok "the run wrote its temporary $temp"
   kill -"$1" "$pid"
   wait "$pid"
   rc=$?
@@ -60,8 +63,8 @@ case $case_name in
     interrupt_run KILL
     check "exit 137, SIGKILL (got $rc)" exits 137
     expect_no_file "no out.csv after SIGKILL" out.csv
-    check "the temporary out.csv.tmp.$pid remains" test -s "out.csv.tmp.$pid"
-    check "the temporary is the CSV" grep -q '^t,x,y,z,' "out.csv.tmp.$pid" ;;
+    check "the temporary $temp remains" test -s "$temp"
+    check "the temporary is the CSV" grep -q '^t,x,y,z,' "$temp" ;;
 
   sigterm | sigint | sighup)  # caught: the temporary is removed, the signal's status kept
     signal=${case_name#sig}; signal=${signal^^}
