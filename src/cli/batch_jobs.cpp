@@ -76,7 +76,11 @@ Job parse_job(const std::string& text, long line, bool quiet) {
     parse_and_check(text, job);
   } catch (const InputError& e) {
     job.problem = e.what();
-    if (job.options.output_path != "-") job.output = job.options.output_path;
+  } catch (const OutputError& e) {  // an output refused (output_identity, check_outputs)
+    job.problem = e.what();
+  }
+  if (!job.problem.empty() && job.output.empty() && job.options.output_path != "-") {
+    job.output = job.options.output_path;
   }
   if (quiet) job.options.quiet = true;
   job.options.progress = false;  // the workers share stderr
