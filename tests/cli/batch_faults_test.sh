@@ -60,6 +60,12 @@ expect_exit "-o the jobs file itself: exit 2" 2 "$T" batch self.txt
 expect_stderr "-o the jobs file: named" "is also read by the batch (jobs file self.txt)"
 check "duplicates: nothing written" nothing_here late.txt help.txt bom.txt dup.txt default.txt cross.txt link.txt link.csv d.csv self.txt
 check "duplicates: the existing target untouched" [ "$(cat d.csv)" = old -a -L link.csv ]
+mkdir t4 && cp -r "$ROOT/scenarios" "$ROOT/configs" t4/ && cp t4/configs/vehicle.yaml vehicle.before
+printf '%s -o d2.csv\nt4/scenarios/hover.yaml -o t4/configs/vehicle.yaml\n' "$S/hover.yaml" >input.txt
+expect_exit "-o a job's own vehicle file: exit 2" 2 "$T" batch input.txt
+expect_stderr "-o its vehicle file: located and named" "input.txt:2:1: -o t4/configs/vehicle.yaml would overwrite the input file"
+check "-o its vehicle file: the vehicle untouched, nothing run" bash -c "cmp -s t4/configs/vehicle.yaml vehicle.before && [ ! -e d2.csv ]"
+rm -rf t4 vehicle.before
 printf '%s -o /dev/null\n%s -o /dev/null\n' "$S/hover.yaml" "$S/roll_hover.yaml" >null.txt
 expect_exit "-o /dev/null twice: allowed, exit 0" 0 "$T" batch null.txt -q
 check "/dev/null is still a character device" test -c /dev/null
