@@ -10,14 +10,17 @@ add_executable(tiltsim_tests
   unit/config/test_loader.cpp
   unit/config/test_loader_text.cpp
   unit/config/test_model_keys.cpp
+  unit/config/test_input_hash.cpp
   unit/config/test_overrides.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
   unit/core/test_enum_names.cpp
+  unit/core/test_fnv1a.cpp
   unit/core/test_frames.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp
   unit/io/test_document_writer.cpp
+  unit/io/test_file_identity.cpp
   unit/io/test_output_estimate.cpp
   unit/io/test_output_file.cpp
   unit/io/test_run_summary.cpp
@@ -70,10 +73,14 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGE
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Batch workflows through the real binary and scripts (each prints "N passed, M failed").
-foreach(name set diff summary sweep plot progress batch)
+foreach(name set diff summary sweep plot progress batch batch_faults)
   add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:tiltsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# Output files: clashes, links, temporaries, modes, devices, ulimit -f, signals (outputs_test.sh).
+add_test(NAME outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_test.sh $<TARGET_FILE:tiltsim>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Golden regression test per shipped scenario (tests/golden/settings.sh lists them and the tolerance).
 foreach(scenario hover roll_hover paper_pitch18 open_loop_climb)
