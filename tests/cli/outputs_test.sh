@@ -93,6 +93,22 @@ ln -s /dev/null null_link
 expect_exit "-o a link to /dev/null: exit 0" 0 "$T" run "$S" -q -o null_link
 check "the link still points at the null device" test -L null_link -a -c null_link
 
+# A link another user planted in a sticky world-writable directory (as in /tmp) is not followed,
+# whatever fs.protected_symlinks says (making a link of another user's needs root: chown -h).
+mkdir -m 1777 shared && echo "victim" >shared_victim.txt
+ln -s ../shared_victim.txt shared/out.csv
+if [[ $(id -u) -eq 0 ]] && chown -h 65534:65534 shared/out.csv; then
+  expect_exit "-o another user's link in a sticky directory: exit 2" 2 "$T" run "$S" -o shared/out.csv
+  expect_stderr "the planted link refused" "shared/out.csv: cannot open for writing: a symbolic link owned by another user in a shared (sticky, world-writable) directory"
+  check "the planted link's target untouched" test "$(cat shared_victim.txt)" = victim
+  check "the link still a link, no temporary" test -L shared/out.csv
+  check "no temporary in the shared directory" no_temps shared .
+else
+  # Not root: the caller's own link in the sticky directory is followed (the other half of the rule).
+  expect_exit "-o one's own link in a sticky directory: exit 0" 0 "$T" run "$S" -q -o shared/out.csv
+  check "one's own link written through" cmp shared_victim.txt reference.csv
+fi
+
 # A link planted at the names a temporary used to have (OUT.tmp.PID, PID known because exec keeps
 # it) cannot redirect the output; the temporary's name is not predictable.
 echo "victim" >victim.txt

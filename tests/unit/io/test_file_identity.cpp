@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "test_support.hpp"
 #include "tiltsim/core/error.hpp"
@@ -91,4 +92,23 @@ TEST_CASE("directories, missing directories and dangling links are refused") {
                         "dangling link)");
   CHECK_FALSE(fs::exists(dir.path / "nowhere.csv"));
   CHECK(fs::is_symlink(dangling));
+}
+
+TEST_CASE("check_outputs names both clashing outputs, or the output and the input") {
+  ScratchDir dir;
+  const std::string a = (dir.path / "a.csv").string();
+  const std::string a2 = (dir.path / "." / "a.csv").string();
+  const std::string input = (dir.path / "in.yaml").string();
+  { std::ofstream(input) << "x: 1\n"; }
+  CHECK_THROWS_WITH(check_outputs({{"-o", a}, {"--summary", a2}}, {}),
+                    "-o " + a + " and --summary " + a2 + " are the same file (" + a +
+                        "): each output needs its own");
+  CHECK_THROWS_WITH(
+      check_outputs({{"-o", a}, {"--dump-config", input}}, {{"the scenario", input}}),
+      "--dump-config " + input + " would overwrite the scenario " + input + " (" + input + ")");
+  const std::vector<OutputIdentity> ids =
+      check_outputs({{"-o", a}, {"--summary", "/dev/null"}, {"--dump-config", "/dev/null"}},
+                    {{"the scenario", input}});
+  CHECK(ids.size() == 3);
+  CHECK_FALSE(fs::exists(a));
 }
