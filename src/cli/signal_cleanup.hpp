@@ -4,8 +4,10 @@
 // action terminates the process is handled: SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1,
 // SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGIO, SIGPWR, SIGXCPU, SIGSTKFLT, the real-time signals,
 // and the program-error ones (SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGSYS, SIGTRAP: their
-// core dump is kept). SIGKILL cannot be caught: after it only the temporary ".tiltsim-PID-*"
-// remains (output_file.hpp). A signal that is ignored when the run starts (nohup) stays ignored.
+// core dump is kept; a fault goes on to the handler installed before, if any: a sanitizer still
+// reports it). SIGKILL cannot be
+// caught: after it only the temporary ".tiltsim-PID-*" remains (output_file.hpp). A signal that is
+// ignored when the run starts (nohup) stays ignored.
 #pragma once
 
 #include <string>

@@ -202,7 +202,8 @@ start_long_run() {
   fatal "the run never wrote its temporary"
 }
 echo "previous" >sig.csv
-for signal in QUIT PIPE USR1 USR2 ALRM XCPU; do
+ulimit -c 0  # SIGQUIT, SIGABRT, SIGSEGV would dump core
+for signal in QUIT PIPE USR1 USR2 ALRM XCPU VTALRM ABRT SEGV RTMIN+3; do
   start_long_run
   kill -"$signal" "$pid"
   wait "$pid"
