@@ -124,11 +124,12 @@ ExitCode run(const RunOptions& options) {
     if (!options.quiet) print_summary(scenario, result, out);
     if (result.failure) {
       const RunFailure& f = *result.failure;
-      std::fprintf(stderr,
-                   "tiltsim: error: run failed at t = %s s: %s; the rows up to t = %s s are in "
-                   "%s\n",
-                   fmt::format("{}", f.t).c_str(), describe(f).c_str(),
-                   fmt::format("{}", result.t_end).c_str(), out.c_str());
+      // The last row actually written (with output.every > 1 it is before t_end).
+      const std::string kept = result.t_last_row ? fmt::format("the rows up to t = {} s are in {}",
+                                                               *result.t_last_row, out)
+                                                 : fmt::format("{} holds the header only", out);
+      std::fprintf(stderr, "tiltsim: error: run failed at t = %s s: %s; %s\n",
+                   fmt::format("{}", f.t).c_str(), describe(f).c_str(), kept.c_str());
       return ExitCode::kFailure;
     }
   } catch (const OutputError& e) {  // the output opened, but writing it failed (disk full, ...)

@@ -117,6 +117,12 @@ inline constexpr KeySpec kAbortKeys[] = {
     number_key("max_rate", kOptional, "rad/s", "Stop when |p|, |q| or |r| exceeds it (default 50).",
                above(0)),
     number_key("min_altitude", kOptional, "m", "Stop below this z (default -0.1)."),
+    number_key("max_speed", kOptional, "m/s", "Stop when |v| exceeds it (default 100).", above(0)),
+    number_key("max_distance", kOptional, "m",
+               "Stop when the distance from the origin exceeds it (default 10000).", above(0)),
+    number_key("max_impact_speed", kOptional, "m/s",
+               "With sim.ground, stop when the vehicle hits the ground faster (default 3).",
+               above(0)),
 };
 inline constexpr Section kAbortSection = {
     "sim.abort",

@@ -104,6 +104,9 @@ AbortLimits read_abort(const YamlValue& value) {
   if (m.has("max_tilt_deg")) a.max_tilt_deg = m.number("max_tilt_deg");
   if (m.has("max_rate")) a.max_rate = m.number("max_rate");
   if (m.has("min_altitude")) a.min_altitude = m.number("min_altitude");
+  if (m.has("max_speed")) a.max_speed = m.number("max_speed");
+  if (m.has("max_distance")) a.max_distance = m.number("max_distance");
+  if (m.has("max_impact_speed")) a.max_impact_speed = m.number("max_impact_speed");
   m.finish();
   return a;
 }
@@ -117,6 +120,13 @@ SimSettings read_sim(const YamlValue& value) {
   s.duration = config::read_number(duration, m.spec("duration"));
   if (s.dt > s.duration)
     dt.fail(fmt::format("must not exceed sim.duration ({} > {})", s.dt, s.duration));
+  if (!(s.duration / s.dt <= TimeGrid::kMaxSteps)) {
+    duration.fail(fmt::format(
+        "too many steps: sim.duration / sim.dt = {} / {} = {:.6g} steps, more than the 2^53 = "
+        "{:.0f} a run can count (beyond it two steps would share a time); raise sim.dt or shorten "
+        "the run",
+        s.duration, s.dt, s.duration / s.dt, TimeGrid::kMaxSteps));
+  }
   if (TimeGrid::steps_for(s.dt, s.duration) < 0) {
     duration.fail(fmt::format("must be a whole number of steps of sim.dt (got {} / {} = {})",
                               s.duration, s.dt, s.duration / s.dt));

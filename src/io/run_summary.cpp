@@ -63,6 +63,11 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(result.failure ? number("diverged_t_s", result.failure->t) : null("diverged_t_s"));
   f.push_back(result.failure ? text("diverged_variable", result.failure->variable)
                              : null("diverged_variable"));
+  f.push_back(result.failure ? text("diverged_limit", result.failure->limit_key.empty()
+                                                          ? std::string("non_finite")
+                                                          : result.failure->limit_key)
+                             : null("diverged_limit"));
+  f.push_back(optional_number("impact_speed_m_s", result.impact_speed));
   f.push_back(tracked("final_position_error_m", m.final_position_error));
   f.push_back(tracked("rms_position_error_m", m.rms_position_error));
   f.push_back(tracked("max_position_error_m", m.max_position_error));

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/allocation.hpp"
 
 namespace tiltsim {
 
@@ -16,9 +17,39 @@ double cosine_of_max_tilt(const AbortLimits& limits) {
   return std::cos(deg_to_rad(limits.max_tilt_deg));
 }
 
-// divergence() with the cosine of limits.max_tilt_deg given.
+// The first tilt of `tilts` [rad] outside the model's domain (-90, 90) deg, as a failure naming
+// `names[i]`; finite tilts assumed. Compared in radians; the degrees computed only on failure.
+std::optional<RunFailure> tilt_outside_domain(const RotorVector& tilts, const char* const* names,
+                                              double t) {
+  if (!(tilts.cwiseAbs().maxCoeff() < kTiltDomain)) {
+    for (int i = 0; i < kNumRotors; ++i) {
+      if (!(std::abs(tilts[i]) < kTiltDomain)) {
+        return RunFailure{t, names[i], rad_to_deg(tilts[i]), kTiltDomainLimit, kTiltDomainDeg};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+constexpr const char* kTiltNames[] = {"tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
+static_assert(std::size(kTiltNames) == kNumRotors, "a name for every tilt");
+
+// Squares of the speed and distance limits (an infinite limit stays infinite: off).
+struct SquaredLimits {
+  double cos_max_tilt;     // [1]
+  double max_speed_sq;     // [m^2/s^2]
+  double max_distance_sq;  // [m^2]
+};
+
+SquaredLimits squared_limits(const AbortLimits& limits) {
+  return {cosine_of_max_tilt(limits), limits.max_speed * limits.max_speed,
+          limits.max_distance * limits.max_distance};
+}
+
+// divergence() with the cosine of limits.max_tilt_deg and the squared limits given.
 std::optional<RunFailure> first_offence(const State& s, double t, const AbortLimits& limits,
-                                        double cos_max_tilt) {
+                                        const SquaredLimits& derived) {
+  const double cos_max_tilt = derived.cos_max_tilt;
   // Every component, in the CSV's order and with its column name (a tilt that is not finite in
   // radians is not finite in degrees either).
   static constexpr const char* kNames[] = {
@@ -75,20 +106,66 @@ std::optional<RunFailure> first_offence(const State& s, double t, const AbortLim
   if (s.p_WB.z() < limits.min_altitude) {
     return RunFailure{t, "z", s.p_WB.z(), "sim.abort.min_altitude", limits.min_altitude};
   }
-  return std::nullopt;
+  // A runaway: squared norms against squared limits (no square root unless one is broken).
+  if (s.v_WB.squaredNorm() > derived.max_speed_sq) {
+    return RunFailure{t, "speed", s.v_WB.norm(), "sim.abort.max_speed", limits.max_speed};
+  }
+  if (s.p_WB.squaredNorm() > derived.max_distance_sq) {
+    return RunFailure{t, "distance", s.p_WB.norm(), "sim.abort.max_distance", limits.max_distance};
+  }
+  return tilt_outside_domain(s.actuators.tilts, kTiltNames, t);
 }
 
 }  // namespace
 
 std::optional<RunFailure> divergence(const State& state, double t, const AbortLimits& limits) {
-  return first_offence(state, t, limits, cosine_of_max_tilt(limits));
+  return first_offence(state, t, limits, squared_limits(limits));
 }
 
 AbortCheck::AbortCheck(const AbortLimits& limits)
-    : limits_(limits), cos_max_tilt_(cosine_of_max_tilt(limits)) {}
+    : limits_(limits),
+      cos_max_tilt_(cosine_of_max_tilt(limits)),
+      max_speed_sq_(limits.max_speed * limits.max_speed),
+      max_distance_sq_(limits.max_distance * limits.max_distance) {}
 
 std::optional<RunFailure> AbortCheck::check(const State& state, double t) const {
-  return first_offence(state, t, limits_, cos_max_tilt_);
+  return first_offence(state, t, limits_, {cos_max_tilt_, max_speed_sq_, max_distance_sq_});
+}
+
+std::optional<RunFailure> AbortCheck::check_row(const ActuatorValues& command,
+                                                const ActuatorValues& applied, double t) const {
+  // As for the state: one sum, 0 exactly when every value is finite; names only on failure.
+  static constexpr const char* kCommandNames[] = {"w1_cmd",        "w2_cmd",        "w3_cmd",
+                                                  "w4_cmd",        "tilt1_cmd_deg", "tilt2_cmd_deg",
+                                                  "tilt3_cmd_deg", "tilt4_cmd_deg"};
+  static constexpr const char* kAppliedNames[] = {
+      "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
+  static_assert(
+      std::size(kCommandNames) == 2 * kNumRotors && std::size(kAppliedNames) == 2 * kNumRotors,
+      "a name for every value");
+  const double probe =
+      (command.rotor_speeds - command.rotor_speeds).sum() + (command.tilts - command.tilts).sum() +
+      (applied.rotor_speeds - applied.rotor_speeds).sum() + (applied.tilts - applied.tilts).sum();
+  if (!(probe == 0.0)) {
+    for (const auto& [values, names] :
+         {std::pair{&command, kCommandNames}, std::pair{&applied, kAppliedNames}}) {
+      for (int i = 0; i < kNumRotors; ++i) {
+        const double w = values->rotor_speeds[i];
+        const double tilt = values->tilts[i];
+        if (!std::isfinite(w)) return RunFailure{t, names[i], w, "", 0.0};
+        if (!std::isfinite(tilt)) return RunFailure{t, names[kNumRotors + i], tilt, "", 0.0};
+      }
+    }
+  }
+  // The applied tilts are what the model is evaluated at; a commanded tilt beyond the domain is
+  // clamped by tilt_limits_deg when the vehicle has them, and is the applied tilt when not.
+  return tilt_outside_domain(applied.tilts, kTiltNames, t);
+}
+
+std::optional<RunFailure> AbortCheck::check_impact(double impact_speed, double t) const {
+  if (!(impact_speed > limits_.max_impact_speed)) return std::nullopt;
+  return RunFailure{t, "impact_speed", impact_speed, "sim.abort.max_impact_speed",
+                    limits_.max_impact_speed};
 }
 
 std::string describe(const RunFailure& f) {
@@ -96,6 +173,12 @@ std::string describe(const RunFailure& f) {
     // fmt prints a NaN's sign bit ("-nan"), which means nothing to the user.
     return fmt::format("{} became non-finite ({})", f.variable,
                        std::isnan(f.value) ? std::string("nan") : fmt::format("{}", f.value));
+  }
+  if (f.limit_key == kTiltDomainLimit) {
+    return fmt::format(
+        "{} = {} is outside the model's tilt domain (-{}, {}) deg (at 90 deg the thrust is "
+        "horizontal)",
+        f.variable, f.value, f.limit, f.limit);
   }
   if (f.limit_key == "sim.abort.min_altitude") {
     return fmt::format("{} = {} is below {} = {}", f.variable, f.value, f.limit_key, f.limit);

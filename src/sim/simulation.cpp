@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "sim/drivers.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/model/actuators.hpp"
+#include "tiltsim/model/ground.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/sim/integrators.hpp"
@@ -23,7 +26,7 @@ TimeGrid time_grid(const Scenario& scenario) {
                     "output.every {} < 1)",
                     scenario.sim.duration, scenario.sim.dt, scenario.output.every));
   }
-  return TimeGrid(scenario.sim.dt, steps);
+  return TimeGrid(scenario.sim.dt, steps, scenario.sim.duration);  // the last row at the duration
 }
 
 // The executive: every stage of a step, in the order of simulation.hpp. `Driver` is a driver of
@@ -36,6 +39,7 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
   const AbortCheck abort_check(scenario.sim.abort);
   MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(scenario.vehicle), driver.settling());
   const long every = scenario.output.every;
+  const bool ground = scenario.sim.ground;
   RunResult result;
   State state = scenario.initial;
   for (long k = 0;; ++k) {
@@ -46,11 +50,17 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
     const ActuatorDrive drive = actuator_drive(actuators, out.command, state.actuators, grid.dt());
     state.actuators = actuators_at_step_start(actuators, state.actuators, drive);
+    // -> the row's command and applied actuators: finite, tilts in the model's domain
+    if (auto failure = abort_check.check_row(out.command, state.actuators, t)) {
+      result.failure = std::move(failure);
+      break;
+    }
     // -> output of the sample at t (metrics over every step, a row every output.every)
     metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
     if (progress && k % kProgressInterval == 0) progress(t, scenario.sim.duration);
     if (k % every == 0 || last) {
       sink.write({t, &state, &state.actuators, out.reference, &out.command});
+      result.t_last_row = t;
     }
     result.t_end = t;
     if (last) break;
@@ -59,8 +69,17 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     dynamics.begin_step(state, drive);
     State next = step(scenario.sim.integrator, state, grid.dt(), dynamics);
     settle_actuators(actuators, drive, next.actuators);
+    const bool contact = ground && in_ground_contact(next);
+    const double impact_speed = std::max(0.0, -next.v_WB.z());  // [m/s] before the contact
     dynamics.ground_contact(state, next);
-    // -> divergence check
+    // -> divergence check (the impact speed first: a crash also breaks other limits after it)
+    if (contact) {
+      result.impact_speed = std::max(result.impact_speed.value_or(0.0), impact_speed);
+      if (auto failure = abort_check.check_impact(impact_speed, grid.time(k + 1))) {
+        result.failure = std::move(failure);
+        break;
+      }
+    }
     if (auto failure = abort_check.check(next, grid.time(k + 1))) {
       result.failure = std::move(failure);
       break;

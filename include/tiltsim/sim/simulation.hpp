@@ -39,8 +39,10 @@ class SampleSink {
 };
 
 struct RunResult {
-  long steps_completed = 0;  // integration steps taken
-  double t_end = 0.0;        // [s] time of the last finite state
+  long steps_completed = 0;            // integration steps taken
+  double t_end = 0.0;                  // [s] time of the last finite state
+  std::optional<double> t_last_row;    // [s] time of the last row written; empty: none
+  std::optional<double> impact_speed;  // [m/s] largest -vz at a ground contact; empty: none
   std::optional<RunFailure> failure;
   RunMetrics metrics;  // over every step (metrics.hpp); no settling time if the run failed
 };
