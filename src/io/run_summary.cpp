@@ -63,11 +63,6 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(result.failure ? number("diverged_t_s", result.failure->t) : null("diverged_t_s"));
   f.push_back(result.failure ? text("diverged_variable", result.failure->variable)
                              : null("diverged_variable"));
-  f.push_back(result.failure ? text("diverged_limit", result.failure->limit_key.empty()
-                                                          ? std::string("non_finite")
-                                                          : result.failure->limit_key)
-                             : null("diverged_limit"));
-  f.push_back(optional_number("impact_speed_m_s", result.impact_speed));
   f.push_back(tracked("final_position_error_m", m.final_position_error));
   f.push_back(tracked("rms_position_error_m", m.rms_position_error));
   f.push_back(tracked("max_position_error_m", m.max_position_error));
@@ -84,6 +79,13 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(number("rotor_speed_min_rad_s", m.rotor_limits.min));
   f.push_back(number("rotor_speed_max_rad_s", m.rotor_limits.max));  // null: no upper limit
   f.push_back(number("time_at_rotor_limit_s", m.time_at_rotor_limit));
+  // Why a run stopped: the sim.abort key, tilt_domain or non_finite (divergence.hpp).
+  f.push_back(result.failure ? text("diverged_limit", result.failure->limit_key.empty()
+                                                          ? std::string("non_finite")
+                                                          : result.failure->limit_key)
+                             : null("diverged_limit"));
+  // The largest vertical speed at a ground contact (sim.ground); null: never in contact.
+  f.push_back(optional_number("impact_speed_m_s", result.impact_speed));
   f.push_back(number("wall_time_s", wall_time));
   return f;
 }

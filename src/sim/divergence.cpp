@@ -108,10 +108,11 @@ std::optional<RunFailure> first_offence(const State& s, double t, const AbortLim
   }
   // A runaway: squared norms against squared limits (no square root unless one is broken).
   if (s.v_WB.squaredNorm() > derived.max_speed_sq) {
-    return RunFailure{t, "speed", s.v_WB.norm(), "sim.abort.max_speed", limits.max_speed};
+    return RunFailure{t, "speed", s.v_WB.stableNorm(), "sim.abort.max_speed", limits.max_speed};
   }
   if (s.p_WB.squaredNorm() > derived.max_distance_sq) {
-    return RunFailure{t, "distance", s.p_WB.norm(), "sim.abort.max_distance", limits.max_distance};
+    return RunFailure{t, "distance", s.p_WB.stableNorm(), "sim.abort.max_distance",
+                      limits.max_distance};
   }
   return tilt_outside_domain(s.actuators.tilts, kTiltNames, t);
 }
@@ -143,15 +144,18 @@ std::optional<RunFailure> AbortCheck::check_row(const ActuatorValues& command,
   static_assert(
       std::size(kCommandNames) == 2 * kNumRotors && std::size(kAppliedNames) == 2 * kNumRotors,
       "a name for every value");
-  const double probe =
-      (command.rotor_speeds - command.rotor_speeds).sum() + (command.tilts - command.tilts).sum() +
-      (applied.rotor_speeds - applied.rotor_speeds).sum() + (applied.tilts - applied.tilts).sum();
+  // The tilts are written in degrees: a finite command of 1e307 rad is inf there.
+  const RotorVector command_tilts_deg = command.tilts * rad_to_deg(1.0);
+  const double probe = (command.rotor_speeds - command.rotor_speeds).sum() +
+                       (command_tilts_deg - command_tilts_deg).sum() +
+                       (applied.rotor_speeds - applied.rotor_speeds).sum() +
+                       (applied.tilts - applied.tilts).sum();
   if (!(probe == 0.0)) {
     for (const auto& [values, names] :
          {std::pair{&command, kCommandNames}, std::pair{&applied, kAppliedNames}}) {
       for (int i = 0; i < kNumRotors; ++i) {
         const double w = values->rotor_speeds[i];
-        const double tilt = values->tilts[i];
+        const double tilt = rad_to_deg(values->tilts[i]);
         if (!std::isfinite(w)) return RunFailure{t, names[i], w, "", 0.0};
         if (!std::isfinite(tilt)) return RunFailure{t, names[kNumRotors + i], tilt, "", 0.0};
       }

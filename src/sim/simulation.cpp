@@ -50,13 +50,14 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
     const ActuatorDrive drive = actuator_drive(actuators, out.command, state.actuators, grid.dt());
     state.actuators = actuators_at_step_start(actuators, state.actuators, drive);
-    // -> the row's command and applied actuators: finite, tilts in the model's domain
+    // -> output of the sample at t (metrics over every step, a row every output.every)
+    metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
+    // -> the row's command and applied actuators: finite, tilts in the model's domain, else the
+    // run stops before writing the row
     if (auto failure = abort_check.check_row(out.command, state.actuators, t)) {
       result.failure = std::move(failure);
       break;
     }
-    // -> output of the sample at t (metrics over every step, a row every output.every)
-    metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
     if (progress && k % kProgressInterval == 0) progress(t, scenario.sim.duration);
     if (k % every == 0 || last) {
       sink.write({t, &state, &state.actuators, out.reference, &out.command});

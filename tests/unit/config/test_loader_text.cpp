@@ -97,7 +97,7 @@ TEST_CASE("sim.abort values are checked") {
   CHECK(scenario_error(head + "{max_tilt: 80}}\n")
             .find("sim.abort.max_tilt: unknown key (did you mean 'max_tilt_deg'? expected one of: "
                   "max_tilt_deg, max_rate, "
-                  "min_altitude)") != std::string::npos);
+                  "min_altitude, max_speed, max_distance, max_impact_speed)") != std::string::npos);
 }
 
 TEST_CASE("an initial state outside sim.abort is bad input, located at initial") {
