@@ -47,20 +47,42 @@ Trim trim_or_throw(const Vehicle& vehicle, const EulerAngles& attitude, const Tr
   throw TrimScheduleError(key_index, message);
 }
 
+// The larger of roll and pitch change from key a to key b [rad].
+double span(const AttitudeKey& a, const AttitudeKey& b) {
+  return std::max(std::abs(b.attitude.roll - a.attitude.roll),
+                  std::abs(b.attitude.pitch - a.attitude.pitch));
+}
+
+// Intervals of a segment of `span` [rad] at node spacing `spacing` [rad]: at least one.
+long intervals_for(double span, double spacing) {
+  return std::max(1L, static_cast<long>(std::ceil(span / spacing)));
+}
+
+// The node spacing: `max_spacing`, or, when that would put more than kTrimScheduleNodeBudget
+// nodes between the keys, the spacing widened by the ratio, so that the nodes between keys stay
+// within the budget (plus one interval per segment for the rounding up).
+double widened_spacing(const std::vector<AttitudeKey>& keys, double max_spacing) {
+  double between = 0.0;  // nodes between keys at max_spacing
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    between += static_cast<double>(intervals_for(span(keys[k - 1], keys[k]), max_spacing) - 1);
+  }
+  const double budget = static_cast<double>(kTrimScheduleNodeBudget);
+  return between <= budget ? max_spacing : max_spacing * (between / budget);
+}
+
 }  // namespace
 
 TrimSchedule::TrimSchedule(const Vehicle& vehicle, const std::vector<AttitudeKey>& keys,
                            const TrimLimits& limits, double max_spacing) {
   assert(!keys.empty() && max_spacing > 0.0);
+  spacing_ = widened_spacing(keys, max_spacing);
   nodes_.push_back(
       {keys.front().t,
        trim_or_throw(vehicle, keys.front().attitude, limits, keys.front().t, 0, true).actuators});
   for (std::size_t k = 1; k < keys.size(); ++k) {
     const AttitudeKey& a = keys[k - 1];
     const AttitudeKey& b = keys[k];
-    const double span = std::max(std::abs(b.attitude.roll - a.attitude.roll),
-                                 std::abs(b.attitude.pitch - a.attitude.pitch));
-    const long intervals = std::max(1L, static_cast<long>(std::ceil(span / max_spacing)));
+    const long intervals = intervals_for(span(a, b), spacing_);
     for (long j = 1; j <= intervals; ++j) {
       const bool at_key = j == intervals;
       const double u = static_cast<double>(j) / static_cast<double>(intervals);

@@ -3,7 +3,8 @@
 //
 // The schedule is linear in time between its keys (reference.hpp), so the trim is a smooth
 // function of t on each segment. Nodes: every key, plus nodes spaced evenly along each segment so
-// that roll and pitch change by at most `max_spacing` between neighbours. Between nodes the rotor
+// that roll and pitch change by at most `max_spacing` between neighbours (widened when the nodes
+// between keys would exceed kTrimScheduleNodeBudget). Between nodes the rotor
 // speeds and tilts are interpolated linearly in t; before the first key and after the last they
 // are held, as the reference is. docs/trim.md, "Trim feedforward", gives the interpolation error.
 #pragma once
@@ -37,6 +38,14 @@ class TrimScheduleError : public InputError {
 // Default node spacing: 0.1 deg of roll or pitch (docs/trim.md measures the error it leaves).
 constexpr double kTrimScheduleSpacing = 0.1 * kPi / 180.0;  // [rad]
 
+// The cost bound: at most this many nodes between the keys (each costs two trim solves, the node
+// and the midpoint check, tens of microseconds each). A schedule that would need more at its
+// spacing, one swinging tens of degrees at every entry, gets a spacing widened by the ratio, so a
+// schedule costs two solves per key plus at most 2 (budget + keys) solves: linear in its entries.
+// The paper's ramp to 18 deg has 180; a 4 MiB schedule swinging 40 deg at each of its 75 000
+// entries would have 30 million (docs/reliability.md, "Cost of hostile input").
+constexpr std::size_t kTrimScheduleNodeBudget = 20'000;
+
 // Largest difference between the interpolated and the exact trim, over the midpoints of all
 // intervals between nodes (where linear interpolation errs most), measured at construction.
 struct TrimInterpolationError {
@@ -58,6 +67,8 @@ class TrimSchedule {
 
   const TrimInterpolationError& interpolation_error() const { return error_; }
   std::size_t node_count() const { return nodes_.size(); }
+  // [rad] the spacing used: max_spacing, or wider when the node budget binds.
+  double node_spacing() const { return spacing_; }
 
  private:
   struct Node {
@@ -65,6 +76,7 @@ class TrimSchedule {
     ActuatorValues actuators;  // the exact trim at the reference attitude at t
   };
   std::vector<Node> nodes_;  // t non-decreasing; one per key at least
+  double spacing_ = 0.0;     // [rad]
   TrimInterpolationError error_;
 };
 
