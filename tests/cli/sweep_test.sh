@@ -28,7 +28,7 @@ for workers in 1 2; do
   check "$runner: header starts with the swept keys (full names), then exit_code" \
     [ "$(head -n 1 "$S" | cut -d, -f1-4)" = "gains.kp_theta,gains.kd_theta,sim.duration,exit_code" ]
   check "$runner: header continues with the run summary fields" \
-    grep -q '^gains.kp_theta,gains.kd_theta,sim.duration,exit_code,scenario,control,integrator,.*,rms_position_error_m,.*,settling_time_s,.*,time_at_rotor_limit_s,wall_time_s$' "$S"
+    grep -q '^gains.kp_theta,gains.kd_theta,sim.duration,exit_code,scenario,control,integrator,.*,rms_position_error_m,.*,settling_time_s,.*,time_at_rotor_limit_s,diverged_limit,impact_speed_m_s,wall_time_s$' "$S"
   check "$runner: every row has as many fields as the header" \
     awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$S"
   check "$runner: rows in grid order (first key slowest)" \
