@@ -2,6 +2,9 @@
 # here, its expectations in its header comments; run_case.sh runs it and asserts exit 2, the
 # located message, no output or partial file, and bounded time and memory.
 set(TILTSIM_BAD_INPUT_CASES
+  abort_max_distance_negative
+  abort_max_impact_speed_inf
+  abort_max_speed_zero
   abort_max_tilt_zero
   alias_bomb
   alias_bomb_used
@@ -16,7 +19,9 @@ set(TILTSIM_BAD_INPUT_CASES
   deep_nesting_flow
   deep_nesting_maps
   dt_exceeds_duration
+  duration_far_too_many_steps
   duration_not_whole_steps
+  duration_too_many_steps
   encoding_binary_tail
   encoding_escape_sequence
   encoding_latin1
@@ -37,6 +42,8 @@ set(TILTSIM_BAD_INPUT_CASES
   file_vehicle_unreadable
   file_vehicle_utf16
   inf_duration
+  initial_beyond_max_distance
+  initial_faster_than_max_speed
   initial_outside_abort
   length_inertia_two
   length_position_four
