@@ -70,7 +70,7 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGE
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Batch workflows through the real binary and scripts (each prints "N passed, M failed").
-foreach(name set diff summary sweep plot progress batch)
+foreach(name set diff summary sweep plot progress batch abort)
   add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:tiltsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
