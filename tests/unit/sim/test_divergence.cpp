@@ -166,3 +166,136 @@ open_loop:
   CHECK(result.failure->t == Approx(result.t_end + 0.001).epsilon(1e-12));
   CHECK(static_cast<long>(sink.samples.size()) == result.steps_completed + 1);
 }
+
+// ---- the limits of issue-11 class 3: speed, distance, tilt domain, row values, impact
+// ------------
+
+TEST_CASE("scenario defaults: 100 m/s, 10 km from the origin, 3 m/s at ground contact") {
+  const AbortLimits limits = scenario_abort_defaults();
+  CHECK(limits.max_speed == 100.0);
+  CHECK(limits.max_distance == 10'000.0);
+  CHECK(limits.max_impact_speed == 3.0);
+  const AbortLimits off;
+  CHECK(std::isinf(off.max_speed));
+  CHECK(std::isinf(off.max_distance));
+  CHECK(std::isinf(off.max_impact_speed));
+}
+
+TEST_CASE("a speed or a distance beyond its limit stops the run, even when finite but absurd") {
+  const AbortCheck check(scenario_abort_defaults());
+  State s;
+  s.v_WB = {60.0, 0.0, -80.0};  // |v| = 100: at the limit is allowed
+  CHECK_FALSE(check.check(s, 1.0));
+  s.v_WB.z() = -80.01;
+  auto failure = check.check(s, 1.0);
+  REQUIRE(failure);
+  CHECK(failure->variable == "speed");
+  CHECK(failure->limit_key == "sim.abort.max_speed");
+  CHECK(failure->value == Approx(100.008).epsilon(1e-6));
+  State far;
+  far.p_WB = {0.0, 0.0, 5e294};  // the issue's runaway: finite, so the finite check lets it pass
+  failure = check.check(far, 2.0);
+  REQUIRE(failure);
+  CHECK(failure->variable == "distance");
+  CHECK(failure->value == 5e294);
+  CHECK(describe(*failure) == "distance = 5e+294 exceeds sim.abort.max_distance = 10000");
+  far.p_WB = {0.0, 1e200, 1e200};  // the squared norm overflows; the reported norm does not
+  failure = check.check(far, 2.0);
+  REQUIRE(failure);
+  CHECK(failure->value == Approx(std::sqrt(2.0) * 1e200));
+  CHECK(divergence(far, 2.0, scenario_abort_defaults())->variable == "distance");
+}
+
+TEST_CASE("an actuator tilt at or beyond 90 deg is outside the model's domain, with any limits") {
+  for (const AbortLimits& limits : {scenario_abort_defaults(), AbortLimits{}}) {
+    const AbortCheck check(limits);
+    State s;
+    s.actuators.tilts[2] = deg_to_rad(89.9);
+    CHECK_FALSE(check.check(s, 0.0));
+    s.actuators.tilts[2] = -kTiltDomain;
+    const auto failure = check.check(s, 0.5);
+    REQUIRE(failure);
+    CHECK(failure->variable == "tilt3_deg");
+    CHECK(failure->value == -90.0);
+    CHECK(failure->limit_key == kTiltDomainLimit);
+    CHECK(describe(*failure).find(
+              "tilt3_deg = -90 is outside the model's tilt domain (-90, 90) deg") == 0);
+  }
+}
+
+TEST_CASE("a row's command and applied actuators: finite as written, applied tilts in the domain") {
+  const AbortCheck check(AbortLimits{});
+  ActuatorValues command;
+  ActuatorValues applied;
+  command.rotor_speeds.setConstant(620.0);
+  applied = command;
+  CHECK_FALSE(check.check_row(command, applied, 0.0));
+  // A finite command tilt whose degrees overflow: the CSV would hold inf.
+  command.tilts[1] = -1e307;
+  auto failure = check.check_row(command, applied, 1.128);
+  REQUIRE(failure);
+  CHECK(failure->variable == "tilt2_cmd_deg");
+  CHECK(std::isinf(failure->value));
+  CHECK(failure->limit_key.empty());
+  CHECK(describe(*failure) == "tilt2_cmd_deg became non-finite (-inf)");
+  // A commanded tilt beyond 90 deg but finite is clamped by the servo limits: not a failure.
+  command.tilts[1] = deg_to_rad(120.0);
+  CHECK_FALSE(check.check_row(command, applied, 0.0));
+  command.tilts[1] = 0.0;
+  command.rotor_speeds[3] = std::numeric_limits<double>::infinity();
+  REQUIRE(check.check_row(command, applied, 0.0));
+  CHECK(check.check_row(command, applied, 0.0)->variable == "w4_cmd");
+  command.rotor_speeds[3] = 620.0;
+  applied.rotor_speeds[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(check.check_row(command, applied, 0.0)->variable == "w1");
+  applied.rotor_speeds[0] = 620.0;
+  applied.tilts[3] = deg_to_rad(33641.0);  // the issue's tilt
+  failure = check.check_row(command, applied, 0.0);
+  REQUIRE(failure);
+  CHECK(failure->variable == "tilt4_deg");
+  CHECK(failure->limit_key == kTiltDomainLimit);
+}
+
+TEST_CASE("a ground contact faster than max_impact_speed stops the run") {
+  const AbortCheck check(scenario_abort_defaults());
+  CHECK_FALSE(check.check_impact(3.0, 1.0));  // at the limit is allowed
+  const auto failure = check.check_impact(19.6, 2.02);
+  REQUIRE(failure);
+  CHECK(failure->t == 2.02);
+  CHECK(failure->variable == "impact_speed");
+  CHECK(describe(*failure) == "impact_speed = 19.6 exceeds sim.abort.max_impact_speed = 3");
+  CHECK_FALSE(AbortCheck(AbortLimits{}).check_impact(1e300, 0.0));
+}
+
+TEST_CASE("a free fall from 20 m hits the ground at about 19.8 m/s and stops the run") {
+  const std::string text = R"(vehicle: ../configs/vehicle.yaml
+sim: {dt: 0.001, duration: 3.0}
+initial: {position: [0, 0, 20]}
+open_loop:
+  - {t: 0.0, rotor_speeds: [0, 0, 0, 0], tilt_deg: [0, 0, 0, 0]}
+)";
+  const std::string path = std::string(TILTSIM_SOURCE_DIR) + "/scenarios/fall.yaml";
+  testing::RecordingSink sink;
+  const RunResult result = simulate(load_scenario_text(text, path), sink);
+  REQUIRE(result.failure);
+  CHECK(result.failure->variable == "impact_speed");
+  // v = sqrt(2 g h) = 19.81 m/s for h = 20 m, g = 9.81 m/s^2; Euler at 1 ms is within 0.1 %.
+  REQUIRE(result.impact_speed);
+  CHECK(*result.impact_speed == Approx(std::sqrt(2.0 * 9.81 * 20.0)).epsilon(1e-3));
+  CHECK(result.t_last_row == sink.samples.back().t);
+  CHECK(sink.samples.back().state.p_WB.z() > 0.0);
+  // Raised, the limit lets the vehicle rest on the ground: exit 0, the impact still reported.
+  Scenario raised = load_scenario_text(text, path);
+  raised.sim.abort.max_impact_speed = 50.0;
+  testing::RecordingSink sink2;
+  const RunResult rest = simulate(raised, sink2);
+  CHECK_FALSE(rest.failure);
+  CHECK(rest.impact_speed == result.impact_speed);
+  CHECK(sink2.samples.back().state.p_WB.z() == 0.0);
+  // A run that never touches the ground reports no impact speed.
+  Scenario hover = load_scenario_text(text, path);
+  hover.initial.p_WB.z() = 1e3;
+  hover.sim.duration = 0.1;
+  testing::RecordingSink sink3;
+  CHECK_FALSE(simulate(hover, sink3).impact_speed);
+}

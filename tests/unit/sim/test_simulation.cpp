@@ -435,3 +435,20 @@ TEST_CASE("a closed loop with absurd gains fails cleanly instead of writing non-
     CHECK(sample.state.q_WB.coeffs().allFinite());
   }
 }
+
+TEST_CASE("given the duration, the grid ends exactly at it; every other time is still k dt",
+          "[simulation][grid]") {
+  // 40000 * 0.0003 = 11.999999999999998: the run's last row used to say so.
+  const long steps = TimeGrid::steps_for(0.0003, 12.0);
+  REQUIRE(steps == 40000);
+  const TimeGrid grid(0.0003, steps, 12.0);
+  const TimeGrid plain(0.0003, steps);
+  CHECK(plain.time(steps) == 11.999999999999998);
+  CHECK(grid.time(steps) == 12.0);
+  for (long k : {0L, 1L, 999L, 20000L, 39999L}) CHECK(grid.time(k) == plain.time(k));
+  // dt = 1/n: unchanged, N / n is the duration already.
+  CHECK(TimeGrid(0.001, 12000, 12.0).time(12000) == TimeGrid(0.001, 12000).time(12000));
+  // More than 2^53 steps cannot be counted: steps_for says -1 (the loader names it).
+  CHECK(TimeGrid::steps_for(1e-6, 9007199256.0) == -1);
+  CHECK(TimeGrid::steps_for(1.0, TimeGrid::kMaxSteps) == 9007199254740992L);
+}

@@ -553,3 +553,32 @@ TEST_CASE("the vehicle's tilt and rotor-speed limits bind the trim") {
   REQUIRE(speed_bound.infeasible);
   CHECK(speed_bound.infeasible->failure == tiltsim::TrimFailure::kSpeedLimit);
 }
+
+TEST_CASE("Trim schedule: the node budget bounds a schedule that swings at every entry", "[trim]") {
+  const Vehicle v = shipped_vehicle();
+  // The paper's ramp to 18 deg keeps the 0.1 deg spacing: 180 nodes between its keys.
+  const std::vector<AttitudeKey> ramp = {
+      {0.0, attitude_deg(0.0, 0.0)}, {1.0, attitude_deg(0.0, 0.0)}, {4.0, attitude_deg(0.0, 18.0)}};
+  const TrimSchedule paper(v, ramp, trim_limits(v));
+  CHECK(paper.node_spacing() == kTrimScheduleSpacing);
+  CHECK(paper.node_count() == 3 + 179);
+  // 100 entries swinging +-15 deg of roll: 300 intervals each at 0.1 deg, 29 900 nodes between
+  // the keys, above the budget: the spacing widens so that they stay within it.
+  std::vector<AttitudeKey> swing;
+  for (int k = 0; k < 100; ++k) {
+    swing.push_back({0.01 * k, attitude_deg(k % 2 == 0 ? 15.0 : -15.0, 0.0)});
+  }
+  const TrimSchedule bounded(v, swing, trim_limits(v));
+  CHECK(bounded.node_spacing() > kTrimScheduleSpacing);
+  CHECK(bounded.node_count() <= swing.size() + kTrimScheduleNodeBudget + swing.size());
+  CHECK(bounded.node_count() > kTrimScheduleNodeBudget / 2);
+  // Still the exact trim at every key, and the interpolation error measured.
+  for (const AttitudeKey& key : swing) {
+    const TrimResult exact = solve_trim(v, key.attitude, trim_limits(v));
+    REQUIRE(exact.trim);
+    CHECK(bounded.at(key.t).tilts == exact.trim->actuators.tilts);
+  }
+  // 29 900 / 20 000: a spacing of about 0.15 deg, whose error is still measured.
+  CHECK(bounded.node_spacing() == Approx(kTrimScheduleSpacing * 29'900.0 / 20'000.0));
+  CHECK(bounded.interpolation_error().tilt > 0.0);
+}
