@@ -562,7 +562,7 @@ TEST_CASE("Trim schedule: the node budget bounds a schedule that swings at every
   const TrimSchedule paper(v, ramp, trim_limits(v));
   CHECK(paper.node_spacing() == kTrimScheduleSpacing);
   CHECK(paper.node_count() == 3 + 179);
-  // 100 entries swinging +-15 deg of roll: 300 intervals each at 0.1 deg, 29 900 nodes between
+  // 100 entries swinging +-15 deg of roll: 300 intervals each at 0.1 deg, 99 x 299 nodes between
   // the keys, above the budget: the spacing widens so that they stay within it.
   std::vector<AttitudeKey> swing;
   for (int k = 0; k < 100; ++k) {
@@ -578,7 +578,7 @@ TEST_CASE("Trim schedule: the node budget bounds a schedule that swings at every
     REQUIRE(exact.trim);
     CHECK(bounded.at(key.t).tilts == exact.trim->actuators.tilts);
   }
-  // 29 900 / 20 000: a spacing of about 0.15 deg, whose error is still measured.
-  CHECK(bounded.node_spacing() == Approx(kTrimScheduleSpacing * 29'900.0 / 20'000.0));
+  // 99 x 299 = 29 601 nodes for 20 000: a spacing of about 0.15 deg, whose error is still measured.
+  CHECK(bounded.node_spacing() == Approx(kTrimScheduleSpacing * 29'601.0 / 20'000.0));
   CHECK(bounded.interpolation_error().tilt > 0.0);
 }
