@@ -114,7 +114,7 @@ std::optional<RunFailure> first_offence(const State& s, double t, const AbortLim
     return RunFailure{t, "distance", s.p_WB.stableNorm(), "sim.abort.max_distance",
                       limits.max_distance};
   }
-  return tilt_outside_domain(s.actuators.tilts, kTiltNames, t);
+  return std::nullopt;
 }
 
 }  // namespace
@@ -133,9 +133,14 @@ std::optional<RunFailure> AbortCheck::check(const State& state, double t) const 
   return first_offence(state, t, limits_, {cos_max_tilt_, max_speed_sq_, max_distance_sq_});
 }
 
-std::optional<RunFailure> AbortCheck::check_row(const ActuatorValues& command,
-                                                const ActuatorValues& applied, double t) const {
-  // As for the state: one sum, 0 exactly when every value is finite; names only on failure.
+namespace {
+
+// The offence of a row that failed check_row's quick test: a value that is not finite (in the
+// unit written), else an applied tilt outside the domain, else none (the quick test's sum
+// overflowed). Out of line and marked cold, so that the quick test stays a few instructions.
+[[gnu::noinline, gnu::cold]] std::optional<RunFailure> row_offence(const ActuatorValues& command,
+                                                                   const ActuatorValues& applied,
+                                                                   double t) {
   static constexpr const char* kCommandNames[] = {"w1_cmd",        "w2_cmd",        "w3_cmd",
                                                   "w4_cmd",        "tilt1_cmd_deg", "tilt2_cmd_deg",
                                                   "tilt3_cmd_deg", "tilt4_cmd_deg"};
@@ -144,26 +149,33 @@ std::optional<RunFailure> AbortCheck::check_row(const ActuatorValues& command,
   static_assert(
       std::size(kCommandNames) == 2 * kNumRotors && std::size(kAppliedNames) == 2 * kNumRotors,
       "a name for every value");
-  // The tilts are written in degrees: a finite command of 1e307 rad is inf there.
-  const RotorVector command_tilts_deg = command.tilts * rad_to_deg(1.0);
-  const double probe = (command.rotor_speeds - command.rotor_speeds).sum() +
-                       (command_tilts_deg - command_tilts_deg).sum() +
-                       (applied.rotor_speeds - applied.rotor_speeds).sum() +
-                       (applied.tilts - applied.tilts).sum();
-  if (!(probe == 0.0)) {
-    for (const auto& [values, names] :
-         {std::pair{&command, kCommandNames}, std::pair{&applied, kAppliedNames}}) {
-      for (int i = 0; i < kNumRotors; ++i) {
-        const double w = values->rotor_speeds[i];
-        const double tilt = rad_to_deg(values->tilts[i]);
-        if (!std::isfinite(w)) return RunFailure{t, names[i], w, "", 0.0};
-        if (!std::isfinite(tilt)) return RunFailure{t, names[kNumRotors + i], tilt, "", 0.0};
-      }
+  for (const auto& [values, names] :
+       {std::pair{&command, kCommandNames}, std::pair{&applied, kAppliedNames}}) {
+    for (int i = 0; i < kNumRotors; ++i) {
+      const double w = values->rotor_speeds[i];
+      const double tilt = rad_to_deg(values->tilts[i]);
+      if (!std::isfinite(w)) return RunFailure{t, names[i], w, "", 0.0};
+      if (!std::isfinite(tilt)) return RunFailure{t, names[kNumRotors + i], tilt, "", 0.0};
     }
   }
   // The applied tilts are what the model is evaluated at; a commanded tilt beyond the domain is
   // clamped by tilt_limits_deg when the vehicle has them, and is the applied tilt when not.
   return tilt_outside_domain(applied.tilts, kTiltNames, t);
+}
+
+}  // namespace
+
+std::optional<RunFailure> AbortCheck::check_row(const ActuatorValues& command,
+                                                const ActuatorValues& applied, double t) const {
+  // The common case in a few instructions: the sum of the speeds and the command tilts in degrees
+  // (as written: a finite 1e307 rad is inf there) is finite when each is (a sum of finite values
+  // may overflow, which only sends a healthy row to row_offence, which then finds nothing), and
+  // `inside` holds when every applied tilt is in (-90, 90) deg (false for a NaN).
+  const double sum =
+      (command.rotor_speeds + applied.rotor_speeds + command.tilts * rad_to_deg(1.0)).sum();
+  const bool inside = (applied.tilts.array().abs() < kTiltDomain).all();
+  if (sum - sum == 0.0 && inside) return std::nullopt;
+  return row_offence(command, applied, t);
 }
 
 std::optional<RunFailure> AbortCheck::check_impact(double impact_speed, double t) const {

@@ -70,11 +70,12 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     dynamics.begin_step(state, drive);
     State next = step(scenario.sim.integrator, state, grid.dt(), dynamics);
     settle_actuators(actuators, drive, next.actuators);
-    const bool contact = ground && in_ground_contact(next);
-    const double impact_speed = std::max(0.0, -next.v_WB.z());  // [m/s] before the contact
+    const bool contact = ground && next.p_WB.z() <= 0.0 && in_ground_contact(next);
+    const double vz = next.v_WB.z();  // [m/s] before the contact
     dynamics.ground_contact(state, next);
     // -> divergence check (the impact speed first: a crash also breaks other limits after it)
     if (contact) {
+      const double impact_speed = std::max(0.0, -vz);  // [m/s]
       result.impact_speed = std::max(result.impact_speed.value_or(0.0), impact_speed);
       if (auto failure = abort_check.check_impact(impact_speed, grid.time(k + 1))) {
         result.failure = std::move(failure);

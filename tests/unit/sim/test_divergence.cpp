@@ -206,20 +206,23 @@ TEST_CASE("a speed or a distance beyond its limit stops the run, even when finit
   CHECK(divergence(far, 2.0, scenario_abort_defaults())->variable == "distance");
 }
 
-TEST_CASE("an actuator tilt at or beyond 90 deg is outside the model's domain, with any limits") {
+TEST_CASE("an applied tilt at or beyond 90 deg is outside the model's domain, with any limits") {
   for (const AbortLimits& limits : {scenario_abort_defaults(), AbortLimits{}}) {
     const AbortCheck check(limits);
-    State s;
-    s.actuators.tilts[2] = deg_to_rad(89.9);
-    CHECK_FALSE(check.check(s, 0.0));
-    s.actuators.tilts[2] = -kTiltDomain;
-    const auto failure = check.check(s, 0.5);
+    ActuatorValues applied;
+    applied.tilts[2] = deg_to_rad(89.9);
+    CHECK_FALSE(check.check_row(applied, applied, 0.0));
+    applied.tilts[2] = -kTiltDomain;
+    const auto failure = check.check_row(ActuatorValues{}, applied, 0.5);
     REQUIRE(failure);
     CHECK(failure->variable == "tilt3_deg");
     CHECK(failure->value == -90.0);
     CHECK(failure->limit_key == kTiltDomainLimit);
     CHECK(describe(*failure).find(
               "tilt3_deg = -90 is outside the model's tilt domain (-90, 90) deg") == 0);
+    // A NaN tilt is reported as not finite, not as outside the domain.
+    applied.tilts[2] = std::numeric_limits<double>::quiet_NaN();
+    CHECK(check.check_row(ActuatorValues{}, applied, 0.5)->limit_key.empty());
   }
 }
 
