@@ -3,8 +3,10 @@
 // src/sim/drivers.hpp) and the vehicle model's step derivative (StepDerivative,
 // vehicle_model.hpp). Each step from t then runs, in this order:
 //   reference -> operating point -> controller (or the open-loop schedule) -> actuators ->
+//   row check (the command and actual values finite, the tilts in the model's domain) ->
 //   output of the sample at t (the state, and the command and actual values acting over
-//   [t, t + dt)) -> dynamics -> integrator -> ground contact -> divergence check.
+//   [t, t + dt)) -> dynamics -> integrator -> ground contact (and its impact speed) ->
+//   divergence check.
 // All wiring between the stages is in simulate(); the stages themselves are pure functions.
 #pragma once
 
