@@ -3,8 +3,10 @@
 // src/sim/drivers.hpp) and the vehicle model's step derivative (StepDerivative,
 // vehicle_model.hpp). Each step from t then runs, in this order:
 //   reference -> operating point -> controller (or the open-loop schedule) -> actuators ->
+//   row check (the command and actual values finite, the tilts in the model's domain) ->
 //   output of the sample at t (the state, and the command and actual values acting over
-//   [t, t + dt)) -> dynamics -> integrator -> ground contact -> divergence check.
+//   [t, t + dt)) -> dynamics -> integrator -> ground contact (and its impact speed) ->
+//   divergence check.
 // All wiring between the stages is in simulate(); the stages themselves are pure functions.
 #pragma once
 
@@ -39,8 +41,10 @@ class SampleSink {
 };
 
 struct RunResult {
-  long steps_completed = 0;  // integration steps taken
-  double t_end = 0.0;        // [s] time of the last finite state
+  long steps_completed = 0;            // integration steps taken
+  double t_end = 0.0;                  // [s] time of the last finite state
+  std::optional<double> t_last_row;    // [s] time of the last row written; empty: none
+  std::optional<double> impact_speed;  // [m/s] largest -vz at a ground contact; empty: none
   std::optional<RunFailure> failure;
   RunMetrics metrics;  // over every step (metrics.hpp); no settling time if the run failed
 };
