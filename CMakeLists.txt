@@ -44,6 +44,7 @@ endif()
 add_library(tiltsim_core STATIC
   # core/
   src/core/frames.cpp
+  src/core/printable.cpp
   # model/
   src/model/actuators.cpp
   src/model/allocation.cpp
@@ -75,6 +76,7 @@ add_library(tiltsim_core STATIC
   src/io/csv_reader.cpp
   src/io/csv_writer.cpp
   src/io/envelope_csv.cpp
+  src/io/input_file.cpp
   src/io/document_writer.cpp
   src/io/output_estimate.cpp
   src/io/output_file.cpp
@@ -84,6 +86,7 @@ add_library(tiltsim_core STATIC
   src/config/input_guard.cpp
   src/config/loader.cpp
   src/config/model_keys.cpp
+  src/config/number_syntax.cpp
   src/config/overrides.cpp
   src/config/scenario_document.cpp
   src/config/schema.cpp

@@ -1,26 +1,15 @@
 #include "config/input_guard.hpp"
 
 #include <fmt/format.h>
-#include <sys/stat.h>
 
-#include <cerrno>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
+#include "tiltsim/io/input_file.hpp"
 
 namespace tiltsim {
 namespace {
-
-std::string file_kind(mode_t mode) {
-  if (S_ISDIR(mode)) return "is a directory";
-  if (S_ISCHR(mode)) return "not a regular file (a character device)";
-  if (S_ISBLK(mode)) return "not a regular file (a block device)";
-  if (S_ISFIFO(mode)) return "not a regular file (a named pipe)";
-  if (S_ISSOCK(mode)) return "not a regular file (a socket)";
-  return "not a regular file";
-}
 
 struct Position {
   long line = 1;    // 1-based
@@ -29,7 +18,7 @@ struct Position {
 
 [[noreturn]] void fail_at(const std::string& file, const Position& at, const std::string& key_path,
                           const std::string& problem) {
-  throw InputError(fmt::format("{}:{}:{}: {}: {}", file, at.line, at.column,
+  throw InputError(fmt::format("{}:{}:{}: {}: {}", printable(file), at.line, at.column,
                                key_path.empty() ? "(document)" : key_path, problem));
 }
 
@@ -49,36 +38,7 @@ std::size_t sequence_length(unsigned char lead) {
 }  // namespace
 
 std::string read_input_file(const std::string& path) {
-  struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) {
-    throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
-  }
-  if (!S_ISREG(info.st_mode)) {
-    throw InputError(fmt::format("{}: cannot read: {}", path, file_kind(info.st_mode)));
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr)
-    throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
-  // Read at most one byte past the limit, whatever st_size says (files in /proc report 0).
-  std::string text;
-  char chunk[1 << 16];
-  bool failed = false;
-  while (text.size() <= kMaxInputBytes) {
-    const std::size_t n = std::fread(chunk, 1, sizeof chunk, f);
-    text.append(chunk, n);
-    if (n < sizeof chunk) {
-      failed = std::ferror(f) != 0;
-      break;
-    }
-  }
-  const int read_errno = errno;
-  std::fclose(f);
-  if (failed) throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(read_errno)));
-  if (text.size() > kMaxInputBytes) {
-    throw InputError(fmt::format("{}: file is too large (more than {} bytes; the limit is {} MiB)",
-                                 path, kMaxInputBytes, kMaxInputBytes >> 20));
-  }
-  return text;
+  return tiltsim::read_input_file(path, kMaxInputBytes);
 }
 
 void check_input_text(std::string_view text, const std::string& file, const std::string& key_path) {

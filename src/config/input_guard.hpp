@@ -1,6 +1,7 @@
-// Checks on an input file before the YAML parser sees it, so that hostile or accidental bytes fail
-// with a located message instead of reaching yaml-cpp (or a terminal) unchecked:
-//   - size: at most kMaxInputBytes (yaml-cpp keeps about 85 bytes of memory per byte of text, so
+// Checks on a YAML input file before the YAML parser sees it, so that hostile or accidental bytes
+// fail with a located message instead of reaching yaml-cpp (or a terminal) unchecked:
+//   - size: at most kMaxInputBytes (checked by the shared guard, tiltsim/io/input_file.hpp)
+//   (yaml-cpp keeps about 85 bytes of memory per byte of text, so
 //     4 MiB of YAML is about 350 MB while parsing);
 //   - encoding: UTF-8 only (a UTF-16/32 byte-order mark is named), no invalid or overlong
 //     sequences, no surrogates;
@@ -19,10 +20,10 @@ namespace tiltsim {
 
 constexpr std::size_t kMaxInputBytes = std::size_t{4} << 20;  // [bytes] 4 MiB
 
-// Reads `path` whole: it must be an existing regular file (not a directory, device, FIFO or
-// socket, which could block or never end) of at most kMaxInputBytes. Throws InputError
-// "PATH: cannot read: REASON" or "PATH: file is ..." (the prefixes loader.cpp relocates to the
-// key that named the file).
+// Reads `path` whole through the input guard of every file tiltsim reads (io/input_file.hpp): an
+// existing regular file (not a directory, device, FIFO or socket, refused before it is opened) of
+// at most kMaxInputBytes. Throws InputFileError "PATH: cannot read: REASON" or "PATH: file is too
+// large ..." (which load_section relocates to the key that named the file).
 std::string read_input_file(const std::string& path);
 
 // Throws InputError "FILE:LINE:COL: KEY_PATH: problem" (1-based, column in characters) for the
