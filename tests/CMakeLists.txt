@@ -10,11 +10,13 @@ add_executable(tiltsim_tests
   unit/config/test_loader.cpp
   unit/config/test_loader_text.cpp
   unit/config/test_model_keys.cpp
+  unit/config/test_number_syntax.cpp
   unit/config/test_overrides.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
   unit/core/test_enum_names.cpp
   unit/core/test_frames.cpp
+  unit/core/test_printable.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp
   unit/io/test_document_writer.cpp
@@ -70,7 +72,7 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGE
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Batch workflows through the real binary and scripts (each prints "N passed, M failed").
-foreach(name set diff summary sweep plot progress batch)
+foreach(name set diff summary sweep plot progress batch inputs)
   add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:tiltsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()

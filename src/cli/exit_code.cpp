@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
 
 namespace tiltsim::cli {
 
@@ -11,13 +12,15 @@ ExitCode report_errors(const std::function<ExitCode()>& command) {
   try {
     return command();
   } catch (const InputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
+    // Messages escape what they quote where they are built; printable() again here (it is
+    // idempotent) so that no message, whoever built it, can reach the terminal raw.
+    std::fprintf(stderr, "tiltsim: error: %s\n", printable(e.what()).c_str());
     return ExitCode::kBadInput;
   } catch (const OutputError& e) {
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
+    std::fprintf(stderr, "tiltsim: error: %s\n", printable(e.what()).c_str());
     return ExitCode::kBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tiltsim: internal error: %s\n", e.what());
+    std::fprintf(stderr, "tiltsim: internal error: %s\n", printable(e.what()).c_str());
     return ExitCode::kInternalError;
   }
 }

@@ -11,6 +11,7 @@
 #include "signal_cleanup.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
 #include "tiltsim/core/version.hpp"
 #include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/output_estimate.hpp"
@@ -62,7 +63,7 @@ void print_summary(const Scenario& scenario, const RunResult& result, const std:
                         result.metrics.time_at_tilt_rate_limit);
   }
   if (result.failure) line += "; DIVERGED (stopped early)";
-  std::fprintf(stderr, "%s\n", line.c_str());
+  std::fprintf(stderr, "%s\n", printable(line).c_str());  // the name is the file's: escaped
 }
 
 // Warns before a run whose CSV would exceed about 1 GB (output_estimate.hpp).

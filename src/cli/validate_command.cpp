@@ -5,6 +5,7 @@
 
 #include "help_text.hpp"
 #include "tiltsim/config/loader.hpp"
+#include "tiltsim/core/printable.hpp"
 
 namespace tiltsim::cli {
 
@@ -26,7 +27,7 @@ ExitCode validate_command(const ValidateOptions& options) {
   for (const std::string& path : options.paths) {
     const ExitCode file_status = report_errors([&path] {
       const ConfigKind kind = validate_config_file(path);
-      std::fprintf(stderr, "%s: ok (%s)\n", path.c_str(),
+      std::fprintf(stderr, "%s: ok (%s)\n", printable(path).c_str(),
                    std::string(config_kind_name(kind)).c_str());
       return ExitCode::kOk;
     });

@@ -20,7 +20,8 @@ struct AppliedOverride {
   bool blame_descendants = true;  // false when the value names a file (vehicle: other.yaml)
 };
 
-// Applies `overrides` in order to `doc` and records them in doc.overrides. Throws InputError
+// Applies `overrides` in order to `doc` and records them in doc.overrides (a whole subtree after
+// a key inside it, or a value with a control character, is refused first). Throws InputError
 // "ARGUMENT: key.path: problem" for a malformed key path or value, a path through a scalar, or an
 // index out of range.
 void apply_overrides(ScenarioDocument& doc, const std::vector<Override>& overrides);

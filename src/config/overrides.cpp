@@ -6,6 +6,7 @@
 #include "config/applied_overrides.hpp"
 #include "config/scenario_document.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
 #include "tiltsim/core/unreachable.hpp"
 
 namespace tiltsim {
@@ -18,8 +19,10 @@ struct PathStep {
   bool is_index() const { return key.empty(); }
 };
 
+// The message escapes what it quotes (core/printable.hpp): an argument may hold any byte.
 [[noreturn]] void fail(const Override& o, const std::string& path, const std::string& problem) {
-  throw InputError(fmt::format("{}: {}{}", o.argument, path.empty() ? "" : path + ": ", problem));
+  throw InputError(
+      printable(fmt::format("{}: {}{}", o.argument, path.empty() ? "" : path + ": ", problem)));
 }
 
 bool is_key_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
@@ -64,7 +67,7 @@ std::string kind_of(const YAML::Node& node) {
     case YAML::NodeType::Sequence:
       return "a sequence";
     case YAML::NodeType::Scalar:
-      return fmt::format("the value '{}'", node.Scalar());
+      return fmt::format("the value '{}'", printable(node.Scalar()));
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
       return "empty";
@@ -79,7 +82,16 @@ bool has_key(const YAML::Node& map, const std::string& key) {
   return false;
 }
 
+// A value is one line of YAML flow text: a control character (a newline above all, which could
+// start a second document with "---" that yaml-cpp would silently drop) or invalid UTF-8 is
+// refused before parsing, so what is applied is exactly what the argument shows.
 YAML::Node parse_value(const Override& o) {
+  if (printable(o.value) != o.value) {
+    fail(o, "",
+         fmt::format("the value holds a control character or invalid UTF-8 ('{}'): a value is one "
+                     "line of YAML flow text",
+                     printable(o.value)));
+  }
   try {
     return YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
@@ -194,18 +206,43 @@ bool blames(const AppliedOverride& a, const std::string& path) {
 
 std::string section_of(const std::string& path) { return path.substr(0, path.find_first_of(".[")); }
 
+bool is_inside(const std::string& path, const std::string& ancestor) {
+  return starts_with(path, ancestor + ".") || starts_with(path, ancestor + "[");
+}
+
+// One meaning for the order of overrides: each applies to the tree the earlier ones left, so a
+// later value for the same key wins; a later value for a whole subtree (--set vehicle=FILE) after
+// an earlier key inside it (--set vehicle.mass=0.5) would silently drop that key, and is refused.
+void check_order(const std::vector<Override>& overrides) {
+  std::vector<std::string> paths;
+  for (const Override& o : overrides) {
+    const std::string path = canonical_path(parse_key_path(o));
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      if (is_inside(paths[i], path)) {
+        fail(o, path,
+             fmt::format("would replace all of {}, inside which the earlier {} set {}: give the "
+                         "whole {} first and the keys inside it after",
+                         path, overrides[i].argument, paths[i], path));
+      }
+    }
+    paths.push_back(path);
+  }
+}
+
 }  // namespace
 
 Override parse_set_argument(const std::string& text) {
   const std::string argument = "--set " + text;
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError(fmt::format("{}: expected KEY=VALUE (e.g. --set sim.dt=0.002)", argument));
+    throw InputError(
+        fmt::format("{}: expected KEY=VALUE (e.g. --set sim.dt=0.002)", printable(argument)));
   }
   return Override{argument, text.substr(0, eq), text.substr(eq + 1)};
 }
 
 void apply_overrides(ScenarioDocument& doc, const std::vector<Override>& overrides) {
+  check_order(overrides);
   for (const Override& o : overrides) doc.overrides.push_back(apply_one(doc, o));
 }
 

@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
+#include "tiltsim/io/input_file.hpp"
 
 namespace tiltsim {
 namespace {
@@ -51,13 +53,17 @@ YamlValue load_section(const YamlValue& value, const std::string& including_file
   const std::string resolved = (relative.is_absolute() ? relative : base / relative).string();
   try {
     return load_yaml_file(resolved, value.path);
+  } catch (const InputFileError& e) {
+    // Locate the failure at the reference when the file itself could not be read (or is too
+    // large); a malformed file keeps its own position.
+    value.fail(
+        fmt::format("'{}': {}{}", resolved, e.unreadable() ? "cannot read: " : "", e.reason()));
   } catch (const InputError& e) {
-    // Locate the failure at the reference when the file itself could not be read; a malformed
-    // file keeps its own position.
+    // An empty file has no position of its own either.
     const std::string what = e.what();
-    if (what.rfind(resolved + ": cannot read", 0) == 0 ||
-        what.rfind(resolved + ": file is", 0) == 0) {
-      value.fail(fmt::format("'{}': {}", resolved, what.substr(resolved.size() + 2)));
+    const std::string empty = printable(resolved) + ": file is empty";
+    if (what.rfind(empty, 0) == 0) {
+      value.fail(fmt::format("'{}': {}", resolved, what.substr(empty.size() - 13)));
     }
     throw;
   }
@@ -93,7 +99,9 @@ std::string effective_config_yaml(const ScenarioDocument& doc,
     throw InputError(
         fmt::format("{}: cannot write as YAML: {}", doc.root.file, out.GetLastError()));
   std::string text;
-  for (const std::string& line : header_comment) text += "# " + line + "\n";
+  // Escaped (core/printable.hpp): a newline in a --set value or a file name cannot end the
+  // comment, so the dump always replays.
+  for (const std::string& line : header_comment) text += "# " + printable(line) + "\n";
   text += out.c_str();
   text += "\n";
   return text;

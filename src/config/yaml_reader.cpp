@@ -10,7 +10,9 @@
 #include <unordered_set>
 
 #include "config/input_guard.hpp"
+#include "config/number_syntax.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
 #include "tiltsim/core/unreachable.hpp"
 
 namespace tiltsim {
@@ -23,12 +25,13 @@ std::string join_path(const std::string& parent, const std::string& key) {
 // `text` quoted, shortened to its first kMaxQuoted characters (a message names a value, it does not
 // reproduce a 4 MiB scalar).
 constexpr std::size_t kMaxQuoted = 60;
+// Control characters and invalid UTF-8 are escaped (core/printable.hpp).
 std::string excerpt(const std::string& text) {
-  if (text.size() <= kMaxQuoted) return text;
+  if (text.size() <= kMaxQuoted) return printable(text);
   std::size_t cut = kMaxQuoted;
   // Back to a UTF-8 character boundary.
   while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-  return fmt::format("{}... ({} bytes)", text.substr(0, cut), text.size());
+  return fmt::format("{}... ({} bytes)", printable(text.substr(0, cut)), text.size());
 }
 
 std::string kind_of(const YAML::Node& node) {
@@ -86,11 +89,12 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 KeyPathError::KeyPathError(std::string where, std::string key_path, std::string problem)
-    : InputError(
-          fmt::format("{}{}: {}", where, key_path.empty() ? "(document)" : key_path, problem)),
-      where_(std::move(where)),
+    : InputError(fmt::format("{}{}: {}", printable(where),
+                             key_path.empty() ? "(document)" : printable(key_path),
+                             printable(problem))),
+      where_(printable(where)),
       key_path_(std::move(key_path)),
-      problem_(std::move(problem)) {}
+      problem_(printable(problem)) {}
 
 std::string location(const std::string& file, const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
@@ -114,10 +118,12 @@ double YamlValue::as_double() const {
     fail(fmt::format("expected a number, got {} tagged {}", kind_of(node), node.Tag()));
   }
   double value = 0.0;
-  if (!YAML::convert<double>::decode(node, value)) {
-    fail(fmt::format("expected a number, got {}", kind_of(node)));
+  const config::NumberCheck check = config::check_number(node.Scalar(), value);
+  if (!check.syntax_ok) fail(fmt::format("expected a number, got {}", kind_of(node)));
+  if (check.problem == "not finite") {
+    fail(fmt::format("must be a finite number (got {})", kind_of(node)));
   }
-  if (!std::isfinite(value)) fail(fmt::format("must be a finite number (got {})", kind_of(node)));
+  if (!check.problem.empty()) fail(fmt::format("{}: {}", kind_of(node), check.problem));
   return value;
 }
 
@@ -130,9 +136,9 @@ long YamlValue::as_long() const {
     fail(fmt::format("expected a whole number, got {} tagged {}", kind_of(node), node.Tag()));
   }
   long value = 0;
-  if (!YAML::convert<long>::decode(node, value)) {
-    fail(fmt::format("expected a whole number, got {}", kind_of(node)));
-  }
+  const config::NumberCheck check = config::check_whole_number(node.Scalar(), value);
+  if (!check.syntax_ok) fail(fmt::format("expected a whole number, got {}", kind_of(node)));
+  if (!check.problem.empty()) fail(fmt::format("{}: {}", kind_of(node), check.problem));
   return value;
 }
 
@@ -146,6 +152,12 @@ bool YamlValue::as_bool() const {
 
 std::string YamlValue::as_string() const {
   if (!node.IsScalar()) fail(fmt::format("expected a string, got {}", kind_of(node)));
+  // A NUL ("\0" in a double-quoted scalar) would cut a path at the C boundary: refused.
+  const std::size_t nul = node.Scalar().find('\0');
+  if (nul != std::string::npos) {
+    fail(fmt::format("a NUL character (\\0) is not allowed in a string (at character {} of {})",
+                     nul + 1, kind_of(node)));
+  }
   return node.Scalar();
 }
 
@@ -279,9 +291,10 @@ YamlValue parse_yaml_text(std::string_view text, const std::string& file,
                           const std::string& key_prefix) {
   check_input_text(text, file, key_prefix);
   const std::string document = key_prefix.empty() ? "(document)" : key_prefix;
+  const std::string shown = printable(file);
   auto where = [&](const YAML::Mark& mark) {
-    return mark.is_null() ? file + ": "
-                          : fmt::format("{}:{}:{}: ", file, mark.line + 1, mark.column + 1);
+    return mark.is_null() ? shown + ": "
+                          : fmt::format("{}:{}:{}: ", shown, mark.line + 1, mark.column + 1);
   };
   const std::string owned(text);
   YAML::Node root;
@@ -298,7 +311,7 @@ YamlValue parse_yaml_text(std::string_view text, const std::string& file,
       }
     }
     if (counter.documents == 0) {
-      throw InputError(fmt::format("{}: file is empty (no YAML document)", file));
+      throw InputError(fmt::format("{}: file is empty (no YAML document)", shown));
     }
     if (counter.documents > 1) {
       const YAML::Mark& m = counter.second_start;
@@ -317,7 +330,8 @@ YamlValue parse_yaml_text(std::string_view text, const std::string& file,
         fmt::format("{}{}: malformed YAML: nested too deeply (yaml-cpp stops at {} levels)",
                     where(e.mark), document, kMaxNestingDepth));
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}{}: malformed YAML: {}", where(e.mark), document, e.msg));
+    throw InputError(
+        fmt::format("{}{}: malformed YAML: {}", where(e.mark), document, printable(e.msg)));
   }
   return {root, file, key_prefix};
 }

@@ -11,6 +11,8 @@ set(TILTSIM_BAD_INPUT_CASES
   cli_output_is_directory
   cli_output_missing_directory
   cli_output_no_permission
+  cli_set_leading_zero
+  cli_set_subtree_after_key
   closed_and_open_loop
   correction_limit_zero
   deep_nesting_flow
@@ -21,6 +23,9 @@ set(TILTSIM_BAD_INPUT_CASES
   encoding_escape_sequence
   encoding_latin1
   encoding_nul_byte
+  escape_c1_and_bidi
+  escape_in_key
+  escape_in_string_value
   every_zero
   file_gains_comments_only
   file_scenario_directory
@@ -34,6 +39,7 @@ set(TILTSIM_BAD_INPUT_CASES
   file_vehicle_invalid
   file_vehicle_malformed
   file_vehicle_missing
+  file_vehicle_newline_in_name
   file_vehicle_unreadable
   file_vehicle_utf16
   inf_duration
@@ -67,10 +73,19 @@ set(TILTSIM_BAD_INPUT_CASES
   negative_gain
   negative_mass
   negative_rotor_speed
+  number_hex_float
+  number_hex_integer
+  number_integer_too_large
+  number_leading_zero_eight
+  number_leading_zero_float
+  number_leading_zero_integer
+  number_octal_prefix
+  number_underscore_integer
   open_loop_first_not_zero
   open_loop_not_increasing
   overflow_number
   pitch_reference_90
+  string_nul_in_path
   tilt_90
   type_empty_waypoints
   type_every_fraction

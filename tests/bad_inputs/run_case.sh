@@ -15,7 +15,8 @@
 # companions/ into the source tree, and what the setups made; tiltsim runs there without an -o
 # (so it would write CASE.csv there) and must:
 #   exit with 2; print every expected fragment on stderr, with FILE:LINE:COL unless "position:
-#   none"; print nothing on stdout; leave the scratch directory exactly as it was (no output
+#   none", and no control byte other than the newline (no escape sequence); print nothing on
+#   stdout; leave the scratch directory exactly as it was (no output
 #   file, no *.tmp.* partial file); finish within the time limit (timeout) and the memory limit
 #   (ulimit -v, or ASan's hard_rss_limit_mb in a sanitizer build, whose shadow memory needs
 #   terabytes of address space).
@@ -105,6 +106,9 @@ fi
 check_not "$name: no crash or sanitizer report" \
   grep -aqE 'internal error|runtime error|AddressSanitizer|LeakSanitizer' "$WORK/err"
 check_not "$name: nothing on stdout" test -s "$WORK/out"
+# Messages escape what they quote (core/printable.hpp): no control byte but the newline reaches
+# the terminal, whatever the case holds.
+check_not "$name: no raw control byte on stderr" grep -aqP '[\x00-\x09\x0b-\x1f\x7f]' "$WORK/err"
 after=$(listing)
 if [[ $before == "$after" ]]; then
   ok "$name: the scratch directory unchanged"

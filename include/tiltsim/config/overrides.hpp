@@ -6,7 +6,10 @@
 // `reference.waypoints[1].t`, `vehicle.mass`, `gains.kp_phi`. `vehicle.*` and `gains.*` edit the
 // file the scenario names (or its inline map). Missing maps on the way are created (the loader then
 // rejects them if they are unknown); an index must exist, or equal the length to append at the end.
-// value: YAML flow text: `0.002`, `rk4`, `[0, 0, 1]`, `{t: 2, position: [0, 0, 1]}`.
+// value: one line of YAML flow text: `0.002`, `rk4`, `[0, 0, 1]`, `{t: 2, position: [0, 0, 1]}`;
+// a control character (a newline, which could start a second document) or invalid UTF-8 is
+// refused. Order: overrides apply in order, a later value for the same key wins, and a whole
+// subtree after a key inside it (`vehicle.mass=0.5` then `vehicle=FILE`) is refused (docs/cli.md).
 #pragma once
 
 #include <string>
