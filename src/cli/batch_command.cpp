@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <new>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -23,9 +25,14 @@
 #include "run_arguments.hpp"
 #include "run_command.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
+#include "tiltsim/io/input_file.hpp"
 
 namespace tiltsim::cli {
 namespace {
+
+// [bytes] The largest jobs file read (16 MiB: about 100,000 job lines of 150 characters).
+constexpr std::uint64_t kMaxJobsFileBytes = std::uint64_t{16} << 20;
 
 struct Job {
   long line = 0;  // 1-based line in the jobs file
@@ -42,8 +49,15 @@ struct JobRecords {
 // Every job of the file, each line parsed as `tiltsim run` arguments. Throws InputError, located
 // at the line (file:line:1: option: problem), for an unreadable file or a malformed line.
 std::vector<Job> read_jobs(const std::string& path, bool quiet) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot read the jobs file", path));
+  // Through the input guard (tiltsim/io/input_file.hpp): a directory, a device or a FIFO is
+  // refused before it is read, a file above kMaxJobsFileBytes at once.
+  std::string contents;
+  try {
+    contents = read_input_file(path, kMaxJobsFileBytes);
+  } catch (const InputFileError& e) {
+    throw InputError(fmt::format("{}: cannot read the jobs file: {}", printable(path), e.reason()));
+  }
+  std::istringstream in(contents);
   std::vector<Job> jobs;
   std::map<std::string, long> written;  // output path -> line that writes it
   auto claim = [&](const std::string& file, const char* option, long line) {
@@ -89,7 +103,6 @@ std::vector<Job> read_jobs(const std::string& path, bool quiet) {
     job.options.progress = false;  // the workers share stderr
     jobs.push_back(std::move(job));
   }
-  if (in.bad()) throw InputError(fmt::format("{}: read error", path));
   return jobs;
 }
 

@@ -9,6 +9,7 @@
 
 #include "help_text.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
 #include "tiltsim/io/csv_diff.hpp"
 #include "tiltsim/io/csv_reader.hpp"
 
@@ -19,10 +20,10 @@ std::string or_dash(const std::optional<double>& v) { return v ? fmt::format("{}
 
 void print_report(const DiffOptions& o, const CsvDiff& d) {
   std::printf("tiltsim diff: A = %s (%ld rows), B = %s (%ld rows); rtol %s, atol %s\n",
-              o.path_a.c_str(), d.rows_a, o.path_b.c_str(), d.rows_b,
+              printable(o.path_a).c_str(), d.rows_a, printable(o.path_b).c_str(), d.rows_b,
               fmt::format("{}", o.rtol).c_str(), fmt::format("{}", o.atol).c_str());
   std::size_t width = 6;
-  for (const ColumnDiff& c : d.columns) width = std::max(width, c.column.size());
+  for (const ColumnDiff& c : d.columns) width = std::max(width, printable(c.column).size());
   std::printf("%s\n",
               fmt::format("{:<{}}  {:>11}  {:>9}  {:>24}  {:>24}  {:>9}  {:>7}  {}", "column",
                           width, "max |A-B|", "at t", "A", "B", "max rel", "outside", "status")
@@ -35,17 +36,17 @@ void print_report(const DiffOptions& o, const CsvDiff& d) {
     } else if (c.outside > 0) {
       status = fmt::format("FAIL: first outside at t = {}", *c.first_outside_t);
     }
-    std::printf(
-        "%s\n",
-        fmt::format("{:<{}}  {:>11.4g}  {:>9}  {:>24}  {:>24}  {:>9.3g}  {:>7}  {}", c.column,
-                    width, c.max_abs, or_dash(c.t), c.t ? fmt::format("{}", c.a) : "-",
-                    c.t ? fmt::format("{}", c.b) : "-", c.max_rel, c.outside, status)
-            .c_str());
+    std::printf("%s\n",
+                fmt::format("{:<{}}  {:>11.4g}  {:>9}  {:>24}  {:>24}  {:>9.3g}  {:>7}  {}",
+                            printable(c.column), width, c.max_abs, or_dash(c.t),
+                            c.t ? fmt::format("{}", c.a) : "-", c.t ? fmt::format("{}", c.b) : "-",
+                            c.max_rel, c.outside, status)
+                    .c_str());
   }
   for (const std::string& name : d.only_in_a)
-    std::printf("FAIL: column '%s' only in A\n", name.c_str());
+    std::printf("FAIL: column '%s' only in A\n", printable(name).c_str());
   for (const std::string& name : d.only_in_b)
-    std::printf("FAIL: column '%s' only in B\n", name.c_str());
+    std::printf("FAIL: column '%s' only in B\n", printable(name).c_str());
   if (!d.time_problem.empty()) std::printf("FAIL: %s\n", d.time_problem.c_str());
   if (d.times_only_in_a > 0) {
     std::printf("FAIL: %ld t values only in A (first t = %s)\n", d.times_only_in_a,
@@ -54,6 +55,14 @@ void print_report(const DiffOptions& o, const CsvDiff& d) {
   if (d.times_only_in_b > 0) {
     std::printf("FAIL: %ld t values only in B (first t = %s)\n", d.times_only_in_b,
                 or_dash(d.first_time_only_in_b).c_str());
+  }
+  if (!d.order_note.empty()) std::printf("note: %s\n", d.order_note.c_str());
+  if (d.repeated_a > 0 || d.repeated_b > 0) {
+    std::printf(
+        "note: repeated t values: %ld rows in A (first t = %s), %ld in B (first t = %s); "
+        "rows with the same t are matched in file order\n",
+        d.repeated_a, or_dash(d.first_repeated_a).c_str(), d.repeated_b,
+        or_dash(d.first_repeated_b).c_str());
   }
   const long failing = static_cast<long>(std::count_if(
       d.columns.begin(), d.columns.end(), [](const ColumnDiff& c) { return !c.ok(); }));
@@ -70,9 +79,15 @@ void print_report(const DiffOptions& o, const CsvDiff& d) {
     reasons.push_back(
         fmt::format("{} columns in only one file", d.only_in_a.size() + d.only_in_b.size()));
   if (!d.times_match()) {
-    reasons.push_back(d.time_problem.empty() ? fmt::format("{} t values in only one file",
-                                                           d.times_only_in_a + d.times_only_in_b)
-                                             : std::string("unusable t column"));
+    if (d.times_only_in_a + d.times_only_in_b > 0) {
+      reasons.push_back(
+          fmt::format("{} t values in only one file", d.times_only_in_a + d.times_only_in_b));
+    }
+    if (d.rows_in_other_order) {
+      reasons.push_back("the rows are in another order (compared here matched by t)");
+    } else if (!d.time_problem.empty()) {
+      reasons.push_back("unusable t column");
+    }
   }
   std::string line;
   for (const std::string& r : reasons) line += (line.empty() ? "" : "; ") + r;

@@ -1,15 +1,14 @@
 #include "tiltsim/io/csv_reader.hpp"
 
 #include <fmt/format.h>
-#include <sys/stat.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
+#include "tiltsim/io/input_file.hpp"
 
 namespace tiltsim {
 namespace {
@@ -48,33 +47,88 @@ std::optional<std::size_t> CsvTable::column_index(const std::string& name) const
   return static_cast<std::size_t>(it - columns.begin());
 }
 
-CsvTable read_csv_table(const std::string& path) {
-  struct stat info {};
-  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
-    throw InputError(fmt::format("{}: cannot read: is a directory", path));
+namespace {
+
+// Lines of an InputFile, read in large chunks; each line at most kMaxCsvLineBytes, none with a NUL.
+class LineReader {
+ public:
+  explicit LineReader(InputFile& file) : file_(file) {}
+
+  // The next line without its '\n' (a last line without one too); false at the end. `number` is
+  // the line's number, for messages.
+  bool next(std::string& line, long number) {
+    line.clear();
+    bool started = false;  // bytes of this line were read
+    while (true) {
+      if (pos_ == size_ && !refill()) return started;
+      started = true;
+      const char* start = buffer_.data() + pos_;
+      const std::size_t available = size_ - pos_;
+      const void* newline = std::memchr(start, '\n', available);
+      const std::size_t length =
+          newline != nullptr ? static_cast<std::size_t>(static_cast<const char*>(newline) - start)
+                             : available;
+      if (std::memchr(start, '\0', length) != nullptr) {
+        throw InputError(fmt::format("{}:{}: NUL byte: this looks like a binary file, not CSV",
+                                     printable(file_.path()), number));
+      }
+      if (line.size() + length > kMaxCsvLineBytes) {
+        throw InputError(fmt::format("{}:{}: line longer than {} (is this a CSV file?)",
+                                     printable(file_.path()), number,
+                                     byte_limit_text(kMaxCsvLineBytes)));
+      }
+      line.append(start, length);
+      pos_ += length;
+      if (newline != nullptr) {
+        ++pos_;
+        return true;
+      }
+    }
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
+
+  // Nothing follows the line last returned.
+  bool at_end() { return pos_ == size_ && !refill(); }
+
+ private:
+  bool refill() {
+    pos_ = 0;
+    size_ = done_ ? 0 : file_.read(buffer_.data(), buffer_.size());
+    done_ = size_ == 0;
+    return !done_;
+  }
+
+  InputFile& file_;
+  std::vector<char> buffer_ = std::vector<char>(std::size_t{1} << 20);
+  std::size_t pos_ = 0, size_ = 0;
+  bool done_ = false;
+};
+}  // namespace
+
+CsvTable read_csv_table(const std::string& path) {
+  InputFile file(path, kMaxCsvBytes);
+  LineReader lines(file);
+  const std::string shown = printable(path);
   CsvTable table;
   table.path = path;
   std::string line;
   long number = 0;
   bool have_header = false;
-  while (std::getline(in, line)) {
+  while (lines.next(line, number + 1)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (!have_header) {
       if (line.empty())
         throw InputError(
-            fmt::format("{}:{}: expected a header line of column names", path, number));
+            fmt::format("{}:{}: expected a header line of column names", shown, number));
       table.columns = split_fields(line);
       for (std::size_t i = 0; i < table.columns.size(); ++i) {
         const std::string& name = table.columns[i];
         if (name.empty())
-          throw InputError(fmt::format("{}:{}: column {} has no name", path, number, i + 1));
+          throw InputError(fmt::format("{}:{}: column {} has no name", shown, number, i + 1));
         if (std::find(table.columns.begin(), table.columns.begin() + static_cast<long>(i), name) !=
             table.columns.begin() + static_cast<long>(i)) {
-          throw InputError(fmt::format("{}:{}: duplicate column '{}'", path, number, name));
+          throw InputError(
+              fmt::format("{}:{}: duplicate column '{}'", shown, number, printable(name)));
         }
       }
       table.values.assign(table.columns.size(), {});
@@ -83,27 +137,26 @@ CsvTable read_csv_table(const std::string& path) {
     }
     if (line.empty()) {
       // Only a trailing newline is allowed to leave an empty last line.
-      if (in.peek() == std::ifstream::traits_type::eof()) break;
-      throw InputError(fmt::format("{}:{}: empty line", path, number));
+      if (lines.at_end()) break;
+      throw InputError(fmt::format("{}:{}: empty line", shown, number));
     }
     const std::vector<std::string> fields = split_fields(line);
     if (fields.size() != table.columns.size()) {
-      throw InputError(fmt::format("{}:{}: {} fields, expected {} (one per column)", path, number,
+      throw InputError(fmt::format("{}:{}: {} fields, expected {} (one per column)", shown, number,
                                    fields.size(), table.columns.size()));
     }
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const std::optional<double> value = parse_number(fields[i]);
       if (!value) {
-        throw InputError(fmt::format("{}:{}: column '{}': not a number: '{}'", path, number,
-                                     table.columns[i], fields[i]));
+        throw InputError(fmt::format("{}:{}: column '{}': not a number: '{}'", shown, number,
+                                     printable(table.columns[i]), printable(fields[i])));
       }
       table.values[i].push_back(*value);
     }
     table.lines.push_back(number);
   }
-  if (in.bad()) throw InputError(fmt::format("{}: read failed: {}", path, std::strerror(errno)));
   if (!have_header)
-    throw InputError(fmt::format("{}: file is empty (expected a header line)", path));
+    throw InputError(fmt::format("{}: file is empty (expected a header line)", shown));
   return table;
 }
 

@@ -157,3 +157,54 @@ TEST_CASE("different t's fail; rows are matched by t") {
         std::string::npos);
   CHECK_THROWS_AS(tiltsim::diff_csv(a, table("no_t.csv", "x,y\n1,2\n"), {}), tiltsim::InputError);
 }
+
+TEST_CASE("rows are matched by t whatever their order; different orders are said to differ") {
+  const auto a = table("a.csv", kBase);
+  const tiltsim::CsvDiff swapped =
+      tiltsim::diff_csv(a, table("u.csv", "t,x,y\n0,1,10\n1,3,30\n0.5,2,20\n"), {});
+  CHECK(swapped.rows_in_other_order);
+  CHECK(swapped.rows_matched == 3);
+  CHECK(swapped.times_only_in_a + swapped.times_only_in_b == 0);
+  CHECK(swapped.columns[0].ok());  // the values agree, matched by t
+  CHECK(swapped.time_problem.find("the two files list their rows in different orders") !=
+        std::string::npos);
+  const auto u = table("u2.csv", "t,x,y\n0,1,10\n1,3,30\n0.5,2,20\n");
+  const tiltsim::CsvDiff same_order = tiltsim::diff_csv(u, u, {});
+  CHECK(same_order.ok());
+  CHECK(same_order.order_note.find(":4: t = 0.5 does not increase (after 1)") != std::string::npos);
+}
+
+TEST_CASE("a repeated row matches its repeat; one in only one file is a t value in one file") {
+  const auto r = table("r.csv", "t,x,y\n0,1,10\n0.5,2,20\n0.5,2,20\n1,3,30\n");
+  const tiltsim::CsvDiff same = tiltsim::diff_csv(r, r, {});
+  CHECK(same.ok());
+  CHECK(same.rows_matched == 4);
+  CHECK(same.repeated_a == 1);
+  CHECK(same.first_repeated_a == 0.5);
+  const tiltsim::CsvDiff one = tiltsim::diff_csv(table("a.csv", kBase), r, {});
+  CHECK_FALSE(one.ok());
+  CHECK(one.times_only_in_b == 1);
+  CHECK(one.first_time_only_in_b == 0.5);
+  CHECK(one.time_problem.empty());
+}
+
+TEST_CASE("a selection of t alone is refused: t is the key, not a compared column") {
+  const auto a = table("a.csv", kBase);
+  CHECK_THROWS_WITH(
+      tiltsim::diff_csv(a, a, {}, {"t"}),
+      Catch::Contains("t is the key column") && Catch::Contains("name at least one other column"));
+  CHECK(tiltsim::diff_csv(a, a, {}, {"t", "x"}).ok());
+}
+
+TEST_CASE("read_csv_table refuses non-regular files, NUL bytes and endless lines") {
+  CHECK_THROWS_WITH(tiltsim::read_csv_table("/dev/zero"),
+                    "/dev/zero: cannot read: not a regular file (a character device)");
+  const TempCsv nul("nul.csv", std::string("t,x\n0,\0\n", 8));
+  CHECK_THROWS_WITH(tiltsim::read_csv_table(nul.path),
+                    Catch::EndsWith(":2: NUL byte: this looks like a binary file, not CSV"));
+  const TempCsv wide("wide.csv", "t,x\n0," + std::string(tiltsim::kMaxCsvLineBytes, '1') + "\n");
+  CHECK_THROWS_WITH(tiltsim::read_csv_table(wide.path),
+                    Catch::EndsWith(":2: line longer than 1 MiB (is this a CSV file?)"));
+  const TempCsv no_newline("last.csv", "t,x\n0,1\n1,2");
+  CHECK(tiltsim::read_csv_table(no_newline.path).rows() == 2);
+}
