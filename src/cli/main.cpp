@@ -14,6 +14,7 @@
 #include "run_arguments.hpp"
 #include "run_command.hpp"
 #include "schema_command.hpp"
+#include "tiltsim/core/printable.hpp"
 #include "tiltsim/core/version.hpp"
 #include "trim_command.hpp"
 #include "validate_command.hpp"
@@ -22,6 +23,14 @@ int main(int argc, char** argv) {
   namespace cli = tiltsim::cli;
   // Named "tiltsim" whatever argv[0] is, so that every usage line reads "tiltsim COMMAND ...".
   CLI::App app{"tiltsim - batch simulator of the single-axis tilting-rotor quadcopter", "tiltsim"};
+  // CLI11's usage errors quote the arguments: escaped (core/printable.hpp) like every message.
+  app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
+    std::string message = CLI::FailureMessage::simple(failed, e);
+    const std::string what = e.what();
+    if (message.compare(0, what.size(), what) == 0)
+      message.replace(0, what.size(), tiltsim::printable(what));
+    return message;
+  });
   app.set_version_flag("--version", std::string("tiltsim ") + tiltsim::kVersion);
   app.require_subcommand(1);
 
