@@ -73,7 +73,8 @@ void warn_if_large(const Scenario& scenario, const std::string& out) {
   std::fprintf(stderr,
                "tiltsim: warning: %s will be about %.3g GB (%ld rows of %ld steps); raise "
                "output.every to write fewer rows\n",
-               out == "-" ? "stdout" : out.c_str(), size.bytes / 1e9, size.rows, size.steps);
+               out == "-" ? "stdout" : printable(out).c_str(), size.bytes / 1e9, size.rows,
+               size.steps);
 }
 
 // The run; throws InputError for bad input and OutputError for an output that cannot be opened
@@ -108,7 +109,8 @@ ExitCode run(const RunOptions& options) {
     CsvWriter writer(file.get(), out);
     TimeseriesSink sink(writer, std::holds_alternative<ClosedLoop>(scenario.control),
                         actuator_model_active(scenario.vehicle.actuators));
-    ProgressLine progress("tiltsim: " + scenario.name, options.progress && !options.quiet);
+    ProgressLine progress("tiltsim: " + printable(scenario.name),
+                          options.progress && !options.quiet);
     const auto start = std::chrono::steady_clock::now();
     const RunResult result = simulate(
         scenario, sink, [&progress](double t, double duration) { progress.update(t, duration); });
@@ -133,7 +135,7 @@ ExitCode run(const RunOptions& options) {
       return ExitCode::kFailure;
     }
   } catch (const OutputError& e) {  // the output opened, but writing it failed (disk full, ...)
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
+    std::fprintf(stderr, "tiltsim: error: %s\n", printable(e.what()).c_str());
     return ExitCode::kFailure;
   }
   return ExitCode::kOk;
