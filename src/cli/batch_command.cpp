@@ -6,9 +6,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <sstream>
 #include <string_view>
 #include <thread>
 #include <vector>
@@ -19,9 +20,14 @@
 #include "run_command.hpp"
 #include "tiltsim/config/input_hash.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
+#include "tiltsim/io/input_file.hpp"
 
 namespace tiltsim::cli {
 namespace {
+
+// [bytes] The largest jobs file read (16 MiB: about 100,000 job lines of 150 characters).
+constexpr std::uint64_t kMaxJobsFileBytes = std::uint64_t{16} << 20;
 
 // Where a finished job is recorded (--status, --logs); shared by the workers.
 struct JobRecords {
@@ -31,7 +37,8 @@ struct JobRecords {
 
 // The jobs of the file and the problems found in it: each line parsed and checked as `tiltsim run`
 // would check it (batch_jobs.hpp), then the files they write against each other. Each problem is
-// located at its line (JOBS:LINE:1: option: problem). Throws InputError for an unreadable file.
+// located at its line (JOBS:LINE:1: option: problem). Throws InputError for a file the input guard
+// refuses.
 struct JobFile {
   std::vector<Job> jobs;              // with --keep-going, the bad lines too (Job::problem)
   std::vector<std::string> problems;  // the located messages, in the order found
@@ -42,8 +49,15 @@ constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::size_t kProblemsShown = 50;  // more bad lines are counted, not listed
 
 JobFile read_jobs(const std::string& path, const BatchOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot read the jobs file", path));
+  // Through the input guard (tiltsim/io/input_file.hpp): a directory, a device or a FIFO is
+  // refused before it is read, a file above kMaxJobsFileBytes at once.
+  std::string contents;
+  try {
+    contents = read_input_file(path, kMaxJobsFileBytes);
+  } catch (const InputFileError& e) {
+    throw InputError(fmt::format("{}: cannot read the jobs file: {}", printable(path), e.reason()));
+  }
+  std::istringstream in(contents);
   JobFile file;
   std::string text;
   for (long line = 1; std::getline(in, text); ++line) {
@@ -67,7 +81,6 @@ JobFile read_jobs(const std::string& path, const BatchOptions& options) {
     }
     file.jobs.push_back(std::move(job));
   }
-  if (in.bad()) throw InputError(fmt::format("{}: read error", path));
   for (Clash& clash : output_clashes(path, file.jobs, options.logs, options.status_path)) {
     if (clash.line == 0) file.batch_problem = true;
     for (Job& job : file.jobs) {
@@ -81,7 +94,9 @@ JobFile read_jobs(const std::string& path, const BatchOptions& options) {
 // Runs one job as `tiltsim run` would (run_command reports its own errors, as in main); reports a
 // non-zero exit with the job's line.
 ExitCode run_job(const std::string& jobs_path, const Job& job) {
-  if (!job.problem.empty()) std::fprintf(stderr, "tiltsim: error: %s\n", job.problem.c_str());
+  if (!job.problem.empty()) {
+    std::fprintf(stderr, "tiltsim: error: %s\n", printable(job.problem).c_str());
+  }
   const ExitCode code = job.problem.empty() ? run_command(job.options) : ExitCode::kBadInput;
   if (code != ExitCode::kOk) {
     std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d\n", jobs_path.c_str(), job.line,
@@ -99,7 +114,8 @@ ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobR
     const int log = ::open(log_path(job).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log < 0) {
       std::fprintf(stderr, "tiltsim: batch: %s:%ld: cannot write the log %s: %s\n",
-                   jobs_path.c_str(), job.line, log_path(job).c_str(), std::strerror(errno));
+                   jobs_path.c_str(), job.line, printable(log_path(job)).c_str(),
+                   std::strerror(errno));
     } else {
       std::fflush(stderr);
       saved_stderr = ::dup(STDERR_FILENO);
@@ -114,7 +130,7 @@ ExitCode run_and_record(const std::string& jobs_path, const Job& job, const JobR
     ::close(saved_stderr);
     if (code != ExitCode::kOk) {
       std::fprintf(stderr, "tiltsim: batch: %s:%ld: exit %d (stderr in %s)\n", jobs_path.c_str(),
-                   job.line, exit_status(code), log_path(job).c_str());
+                   job.line, exit_status(code), printable(log_path(job)).c_str());
     }
   }
   if (records.status_fd >= 0) {
@@ -180,22 +196,23 @@ ExitCode batch_command(const BatchOptions& options) {
   // A malformed jobs file (InputError) is reported by main (exit 2); a bad line is reported here,
   // each at its line, before any job runs (exit 2, nothing run).
   const JobFile file = read_jobs(options.jobs_path, options);
+  // The jobs file's name as the messages show it, escaped (core/printable.hpp).
+  const std::string shown_path = printable(options.jobs_path);
   const std::vector<Job>& jobs = file.jobs;
   if (options.dry_run) print_plan(jobs);
   if (!file.problems.empty() && (!options.keep_going || options.dry_run || file.batch_problem)) {
     const std::size_t shown =
         options.dry_run ? file.problems.size() : std::min(file.problems.size(), kProblemsShown);
     for (std::size_t i = 0; i < shown; ++i) {
-      std::fprintf(stderr, "tiltsim: error: %s\n", file.problems[i].c_str());
+      std::fprintf(stderr, "tiltsim: error: %s\n", printable(file.problems[i]).c_str());
     }
     if (shown < file.problems.size()) {
-      std::fprintf(stderr, "tiltsim: error: %s: %zu more problems not listed\n",
-                   options.jobs_path.c_str(), file.problems.size() - shown);
+      std::fprintf(stderr, "tiltsim: error: %s: %zu more problems not listed\n", shown_path.c_str(),
+                   file.problems.size() - shown);
     }
     if (!options.dry_run) {
-      std::fprintf(stderr, "tiltsim: batch: %s: nothing run (%zu problem%s)\n",
-                   options.jobs_path.c_str(), file.problems.size(),
-                   file.problems.size() == 1 ? "" : "s");
+      std::fprintf(stderr, "tiltsim: batch: %s: nothing run (%zu problem%s)\n", shown_path.c_str(),
+                   file.problems.size(), file.problems.size() == 1 ? "" : "s");
     }
     return ExitCode::kBadInput;
   }
@@ -217,8 +234,8 @@ ExitCode batch_command(const BatchOptions& options) {
   }
   std::vector<long> lines;
   for (const Job& job : jobs) lines.push_back(job.line);
-  const WorkerResult result = run_on_workers(options.jobs_path, lines, workers, [&](std::size_t i) {
-    return run_and_record(options.jobs_path, jobs[i], records);
+  const WorkerResult result = run_on_workers(shown_path, lines, workers, [&](std::size_t i) {
+    return run_and_record(shown_path, jobs[i], records);
   });
   if (records.status_fd >= 0) ::close(records.status_fd);
   long ok = 0, failed = 0, bad = 0, internal = 0;
@@ -237,14 +254,13 @@ ExitCode batch_command(const BatchOptions& options) {
   if (result.stop_signal != 0) {
     // Stopped: the workers got the signal too and are gone; the batch ends by it (128 + N).
     std::fprintf(stderr, "tiltsim: batch: %s: stopped by %s: %ld of %zu runs finished\n",
-                 options.jobs_path.c_str(), signal_name(result.stop_signal).c_str(),
-                 ok + failed + bad, jobs.size());
+                 shown_path.c_str(), signal_name(result.stop_signal).c_str(), ok + failed + bad,
+                 jobs.size());
     end_by_signal(result.stop_signal);
   }
   if (!options.quiet) {
-    std::string line =
-        fmt::format("tiltsim: batch: {} runs from {} on {} worker{}: {} ok", jobs.size(),
-                    options.jobs_path, workers, workers == 1 ? "" : "s", ok);
+    std::string line = fmt::format("tiltsim: batch: {} runs from {} on {} worker{}: {} ok",
+                                   jobs.size(), shown_path, workers, workers == 1 ? "" : "s", ok);
     if (failed > 0) line += fmt::format(", {} failed (exit 1)", failed);
     if (bad > 0) line += fmt::format(", {} bad input (exit 2)", bad);
     if (internal > 0) line += fmt::format(", {} internal error or not finished (exit 3)", internal);

@@ -14,6 +14,7 @@
 #include "tiltsim/config/input_hash.hpp"
 #include "tiltsim/config/loader.hpp"
 #include "tiltsim/core/error.hpp"
+#include "tiltsim/core/printable.hpp"
 #include "tiltsim/core/version.hpp"
 #include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/file_identity.hpp"
@@ -89,7 +90,7 @@ void print_summary(const Scenario& scenario, const RunResult& result, const std:
                         result.metrics.time_at_tilt_rate_limit);
   }
   if (result.failure) line += "; DIVERGED (stopped early)";
-  std::fprintf(stderr, "%s\n", line.c_str());
+  std::fprintf(stderr, "%s\n", printable(line).c_str());  // the name is the file's: escaped
 }
 
 // Warns before a run whose CSV would exceed about 1 GB (output_estimate.hpp).
@@ -99,7 +100,8 @@ void warn_if_large(const Scenario& scenario, const std::string& out) {
   std::fprintf(stderr,
                "tiltsim: warning: %s will be about %.3g GB (%ld rows of %ld steps); raise "
                "output.every to write fewer rows\n",
-               out == "-" ? "stdout" : out.c_str(), size.bytes / 1e9, size.rows, size.steps);
+               out == "-" ? "stdout" : printable(out).c_str(), size.bytes / 1e9, size.rows,
+               size.steps);
 }
 
 }  // namespace
@@ -157,7 +159,8 @@ ExitCode run(const RunOptions& options) {
     CsvWriter writer(file.get(), out);
     TimeseriesSink sink(writer, std::holds_alternative<ClosedLoop>(scenario.control),
                         actuator_model_active(scenario.vehicle.actuators));
-    ProgressLine progress("tiltsim: " + scenario.name, options.progress && !options.quiet);
+    ProgressLine progress("tiltsim: " + printable(scenario.name),
+                          options.progress && !options.quiet);
     const auto start = std::chrono::steady_clock::now();
     const RunResult result = simulate(
         scenario, sink, [&progress](double t, double duration) { progress.update(t, duration); });
@@ -185,7 +188,7 @@ ExitCode run(const RunOptions& options) {
       return ExitCode::kFailure;
     }
   } catch (const OutputError& e) {  // the output opened, but writing it failed (disk full, ...)
-    std::fprintf(stderr, "tiltsim: error: %s\n", e.what());
+    std::fprintf(stderr, "tiltsim: error: %s\n", printable(e.what()).c_str());
     return ExitCode::kFailure;
   }
   return ExitCode::kOk;
