@@ -188,7 +188,9 @@ expect_no_file "no dump0.yaml" dump0.yaml
 check "no temporary after the dump's EFBIG" no_temps .
 
 # ---- signals --------------------------------------------------------------------------------
-sed -e "s|duration: [0-9.]*|duration: 600.0|" in/hover.yaml >in/long.yaml && cp in/long.yaml pristine/
+# 10^8 steps (minutes), 10^5 rows: still running whenever a signal is sent.
+sed -e "s|duration: [0-9.]*|duration: 100000.0|" -e "s|every: [0-9]*|every: 1000|" in/hover.yaml >in/long.yaml &&
+  cp in/long.yaml pristine/
 # Starts a long run into sig.csv, waits until its temporary holds rows; sets pid and temp.
 start_long_run() {
   "$T" run in/long.yaml -q -o sig.csv 2>err &
