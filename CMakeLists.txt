@@ -54,6 +54,7 @@ add_library(tiltsim_core STATIC
   src/model/vehicle_model.cpp
   # control/
   src/control/feedforward_memo.cpp
+  src/control/full_pose_controller.cpp
   src/control/operating_point.cpp
   src/control/paper_controller.cpp
   src/control/reference.cpp

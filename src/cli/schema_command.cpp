@@ -15,7 +15,7 @@ CLI::App* add_schema_subcommand(CLI::App& app, SchemaOptions& options) {
       app.add_subcommand("schema", "Print the JSON Schema of a scenario, vehicle or gains file");
   std::vector<std::string> kinds;
   for (const auto& entry : kConfigKindNames) kinds.emplace_back(entry.name);
-  cmd->add_option("kind", options.kind, "scenario, vehicle or gains")
+  cmd->add_option("kind", options.kind, "scenario, vehicle, gains or gains_full_pose")
       ->required()
       ->check(CLI::IsMember(kinds));
   cmd->footer(help_footer({

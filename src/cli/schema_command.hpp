@@ -1,5 +1,5 @@
-// `tiltsim schema scenario|vehicle|gains`: prints the JSON Schema of that kind of file
-// (schema.hpp), the one shipped as schemas/KIND.schema.json for editors.
+// `tiltsim schema scenario|vehicle|gains|gains_full_pose`: prints the JSON Schema of that kind of
+// file (schema.hpp), the one shipped as schemas/KIND.schema.json for editors.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -90,9 +90,12 @@ struct KeySpec {
   Bounds bounds{};                   // the value's, or each element's
   int length = 0;                    // kVector: 3 or 4
   const Section* section = nullptr;  // kMap, kMapList, kFileOrMap
-  Span<std::string_view> names{};    // kName
-  std::string_view name_noun;        // kName: "integrator" in "unknown integrator 'x'"
-  std::string_view code_checks;      // what the loader checks beyond this entry, in words
+  // kFileOrMap: a second form the map may take, chosen by another key (the gains of
+  // controller.law: full_pose); nullptr: none.
+  const Section* other_section = nullptr;
+  Span<std::string_view> names{};  // kName
+  std::string_view name_noun;      // kName: "integrator" in "unknown integrator 'x'"
+  std::string_view code_checks;    // what the loader checks beyond this entry, in words
 };
 
 // One form a map may take (a scenario is closed loop or open loop): the keys it must have and
@@ -114,35 +117,46 @@ struct Section {
 constexpr KeySpec number_key(std::string_view key, bool required, std::string_view unit,
                              std::string_view description, Bounds bounds = {},
                              std::string_view code_checks = {}) {
-  return {key, ValueKind::kNumber, required, unit, description, bounds, 0, nullptr, {},
+  return {key, ValueKind::kNumber, required, unit, description, bounds, 0, nullptr, nullptr, {},
           {},  code_checks};
 }
 constexpr KeySpec whole_number_key(std::string_view key, bool required,
                                    std::string_view description, Bounds bounds) {
-  return {key, ValueKind::kWholeNumber, required, {}, description, bounds, 0, nullptr, {}, {}, {}};
+  return {
+      key, ValueKind::kWholeNumber, required, {}, description, bounds, 0, nullptr, nullptr, {}, {},
+      {}};
 }
 constexpr KeySpec boolean_key(std::string_view key, bool required, std::string_view description) {
-  return {key, ValueKind::kBoolean, required, {}, description, {}, 0, nullptr, {}, {}, {}};
+  return {key, ValueKind::kBoolean, required, {}, description, {}, 0, nullptr, nullptr, {}, {}, {}};
 }
 constexpr KeySpec name_key(std::string_view key, bool required, std::string_view description,
                            Span<std::string_view> names, std::string_view noun,
                            std::string_view code_checks = {}) {
-  return {key, ValueKind::kName, required, {},   description, {},
-          0,   nullptr,          names,    noun, code_checks};
+  return {key, ValueKind::kName, required, {},    description, {},
+          0,   nullptr,          nullptr,  names, noun,        code_checks};
 }
 constexpr KeySpec vector_key(std::string_view key, bool required, std::string_view unit,
                              std::string_view description, int length, Bounds bounds = {},
                              std::string_view code_checks = {}) {
-  return {key, ValueKind::kVector, required, unit, description, bounds, length, nullptr, {},
-          {},  code_checks};
+  return {
+      key, ValueKind::kVector, required, unit, description, bounds, length, nullptr, nullptr, {},
+      {},  code_checks};
 }
 constexpr KeySpec interval_key(std::string_view key, bool required, std::string_view unit,
                                std::string_view description, Bounds bounds) {
-  return {key, ValueKind::kInterval, required, unit, description, bounds, 2, nullptr, {}, {}, {}};
+  return {
+      key, ValueKind::kInterval, required, unit, description, bounds, 2, nullptr, nullptr, {}, {},
+      {}};
 }
 constexpr KeySpec section_key(std::string_view key, ValueKind kind, bool required,
                               std::string_view description, const Section& section) {
-  return {key, kind, required, {}, description, {}, 0, &section, {}, {}, {}};
+  return {key, kind, required, {}, description, {}, 0, &section, nullptr, {}, {}, {}};
+}
+// A kFileOrMap whose map takes one of two forms (`section` or `other_section`).
+constexpr KeySpec section_key(std::string_view key, ValueKind kind, bool required,
+                              std::string_view description, const Section& section,
+                              const Section& other_section) {
+  return {key, kind, required, {}, description, {}, 0, &section, &other_section, {}, {}, {}};
 }
 
 // The entry for `key` in `section`; nullptr if it has none.

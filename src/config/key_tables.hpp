@@ -5,6 +5,7 @@
 #pragma once
 
 #include "config/key_table.hpp"
+#include "tiltsim/control/full_pose_controller.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/model/allocation.hpp"
@@ -16,6 +17,7 @@ namespace tiltsim::config {
 inline constexpr auto kIntegratorNameList = names_of(kIntegratorNames);
 inline constexpr auto kDynamicsModelNameList = names_of(kDynamicsModelNames);
 inline constexpr auto kHoverModeNameList = names_of(kHoverModeNames);
+inline constexpr auto kControlLawNameList = names_of(kControlLawNames);
 
 // Tilts and hover attitudes are given in degrees inside (-90, 90): at +-90 deg the thrust is
 // horizontal, and the Theorem 1-2 hover exists only inside (allocation.hpp, frames.hpp).
@@ -98,14 +100,44 @@ inline constexpr Section kGainsSection = {
     span_of(kGainsKeys),
     {}};
 
+// ---- full-pose gains (full_pose_controller.hpp, docs/control.md §2) -------------------------
+
+inline constexpr KeySpec kFullPoseGainsKeys[] = {
+    vector_key("kp_position", kRequired, "1/s^2",
+               "Position gains per world axis x, y, z, Eq. (C10).", 3, above(0)),
+    vector_key("kd_position", kRequired, "1/s", "Velocity gains per world axis x, y, z, Eq. (C10).",
+               3, above(0)),
+    vector_key("kp_attitude", kRequired, "1/s^2",
+               "Attitude gains per body axis, normalised by the inertia (K_R = J diag(kp)), "
+               "Eq. (C13).",
+               3, above(0)),
+    vector_key("kd_attitude", kRequired, "1/s",
+               "Body-rate gains per body axis, normalised by the inertia (K_w = J diag(kd)), "
+               "Eq. (C13).",
+               3, above(0)),
+};
+inline constexpr Section kFullPoseGainsSection = {
+    "gains_full_pose",
+    "Gains of the full-pose controller (controller.law: full_pose; docs/control.md, section 2).",
+    span_of(kFullPoseGainsKeys),
+    {}};
+
 // ---- scenario sections (scenario.hpp, divergence.hpp) ---------------------------------------
 
 inline constexpr KeySpec kControllerKeys[] = {
+    name_key("law", kOptional,
+             "The control law: paper (the paper's PD controller, the default) or full_pose "
+             "(position and attitude tracked separately, four independent tilts; "
+             "docs/control.md). It chooses the form of gains.",
+             span_of(kControlLawNameList), "control law",
+             "with full_pose, every attitude of reference.attitude must be allocatable at rest "
+             "within the vehicle's limits"),
     name_key("hover", kOptional,
              "Feedforward of the hover attitude: theorem (Theorems 1-2, the default) or trim (the "
-             "exact trim, docs/trim.md).",
+             "exact trim, docs/trim.md). Law paper only.",
              span_of(kHoverModeNameList), "hover mode",
-             "with trim, every attitude of reference.attitude must have a trim"),
+             "with trim, every attitude of reference.attitude must have a trim; not allowed with "
+             "law full_pose"),
 };
 inline constexpr Section kControllerSection = {
     "controller", "The closed-loop controller.", span_of(kControllerKeys), {}};
@@ -221,8 +253,9 @@ inline constexpr KeySpec kScenarioKeys[] = {
     section_key("open_loop", ValueKind::kMapList, kOptional,
                 "Open loop: scheduled rotor speeds and tilts, each entry held until the next.",
                 kOpenLoopSection),
-    section_key("gains", ValueKind::kFileOrMap, kOptional, "Closed loop: the controller's gains.",
-                kGainsSection),
+    section_key("gains", ValueKind::kFileOrMap, kOptional,
+                "Closed loop: the controller's gains (of its controller.law).", kGainsSection,
+                kFullPoseGainsSection),
     section_key("reference", ValueKind::kMap, kOptional, "Closed loop: the reference to follow.",
                 kReferenceSection),
     section_key("controller", ValueKind::kMap, kOptional, "Closed loop: controller options.",

@@ -14,6 +14,7 @@
 #include "tiltsim/config/overrides.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/core/frames.hpp"
+#include "tiltsim/model/wrench_allocation.hpp"
 #include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/sim/time_grid.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
@@ -89,12 +90,31 @@ Gains read_gains(const YamlValue& value) {
   return g;
 }
 
-HoverMode read_controller(const YamlValue& value) {
-  SectionReader m(value, config::kControllerSection);
-  HoverMode mode = HoverMode::kTheorem;
-  if (m.has("hover")) mode = m.enumerator("hover", kHoverModeNames);
+FullPoseGains read_full_pose_gains(const YamlValue& value) {
+  SectionReader m(value, config::kFullPoseGainsSection);
+  FullPoseGains g;
+  g.kp_position = m.vector3("kp_position");
+  g.kd_position = m.vector3("kd_position");
+  g.kp_attitude = m.vector3("kp_attitude");
+  g.kd_attitude = m.vector3("kd_attitude");
   m.finish();
-  return mode;
+  return g;
+}
+
+// controller: law and hover into `c`. hover is the paper law's operating point; the full-pose law
+// has none (it allocates the whole wrench), so a hover key with it is an error, not ignored.
+void read_controller(const YamlValue& value, ClosedLoop& c) {
+  SectionReader m(value, config::kControllerSection);
+  if (m.has("law")) c.law = m.enumerator("law", kControlLawNames);
+  if (m.has("hover")) {
+    if (c.law == ControlLaw::kFullPose) {
+      m.take("hover").fail(
+          "applies to law paper only (law full_pose allocates the whole wrench and has no hover "
+          "operating point): remove it");
+    }
+    c.hover = m.enumerator("hover", kHoverModeNames);
+  }
+  m.finish();
 }
 
 // sim.abort (divergence.hpp); each key optional, defaulting to AbortLimits'.
@@ -199,6 +219,30 @@ void check_trim_schedule(const Vehicle& vehicle, const Reference& reference,
   }
 }
 
+// controller.law = full_pose: the rest wrench at every attitude of the schedule (body force
+// m g R_WB^T e_z, no torque) must be allocatable within the vehicle's limits; an entry where it is
+// not is bad input, located at its entry of reference.attitude.
+void check_full_pose_schedule(const Vehicle& vehicle, const Reference& reference,
+                              const YamlValue& reference_value) {
+  const WrenchAllocator allocator(vehicle);
+  const std::vector<AttitudeKey>& keys = reference.attitude();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (rest_attitude_feasible(vehicle, allocator, keys[i].attitude)) continue;
+    const std::string why = fmt::format(
+        "the vehicle cannot hold roll {} deg, pitch {} deg at rest: its weight at this attitude "
+        "is not allocatable without saturating the rotor-speed limits [{}, {}] rad/s or the tilt "
+        "limits [{}, {}] deg (law full_pose)",
+        rad_to_deg(keys[i].attitude.roll), rad_to_deg(keys[i].attitude.pitch),
+        vehicle.actuators.min_rotor_speed, vehicle.actuators.max_rotor_speed,
+        rad_to_deg(vehicle.actuators.min_tilt), rad_to_deg(vehicle.actuators.max_tilt));
+    const YAML::Node entries = reference_value.node["attitude"];
+    if (!entries.IsSequence()) reference_value.fail(why);
+    const YamlValue entry{entries[i], reference_value.file,
+                          fmt::format("{}.attitude[{}]", reference_value.path, i)};
+    entry.fail(why);
+  }
+}
+
 OpenLoop read_open_loop(const YamlValue& value) {
   OpenLoop open_loop;
   for (const YamlValue& item : value.as_sequence()) {
@@ -252,11 +296,17 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
       root.fail("missing required key: 'reference' and 'gains' (closed loop) or 'open_loop'");
     }
     ClosedLoop c;
-    c.gains = read_gains(section(doc, m, "gains"));
-    if (m.has("controller")) c.hover = read_controller(m.take("controller"));
+    // The law first: it chooses the form of the gains.
+    if (m.has("controller")) read_controller(m.take("controller"), c);
+    if (c.law == ControlLaw::kFullPose) {
+      c.full_pose_gains = read_full_pose_gains(section(doc, m, "gains"));
+    } else {
+      c.gains = read_gains(section(doc, m, "gains"));
+    }
     const YamlValue reference = m.take("reference");
     c.reference = read_reference(reference);
     if (c.hover == HoverMode::kTrim) check_trim_schedule(s.vehicle, c.reference, reference);
+    if (c.law == ControlLaw::kFullPose) check_full_pose_schedule(s.vehicle, c.reference, reference);
     s.control = std::move(c);
   }
   m.finish();
@@ -316,8 +366,10 @@ ConfigKind detect_kind(const YamlValue& root) {
   if (m.has("sim")) return ConfigKind::kScenario;
   if (m.has("mass")) return ConfigKind::kVehicle;
   if (m.has("kp_phi")) return ConfigKind::kGains;
+  if (m.has("kp_attitude")) return ConfigKind::kGainsFullPose;
   root.fail(
-      "cannot tell what this file is: a scenario has 'sim', a vehicle 'mass', gains 'kp_phi'");
+      "cannot tell what this file is: a scenario has 'sim', a vehicle 'mass', gains 'kp_phi', "
+      "full-pose gains 'kp_attitude'");
 }
 
 // Validates an already parsed document as what it is; vehicle and gains documents are named by
@@ -333,6 +385,9 @@ ConfigKind validate_root(const YamlValue& root) {
       break;
     case ConfigKind::kGains:
       read_gains({root.node, root.file, "gains"});
+      break;
+    case ConfigKind::kGainsFullPose:
+      read_full_pose_gains({root.node, root.file, "gains"});
       break;
   }
   return kind;

@@ -151,6 +151,9 @@ Json key_schema(const KeySpec& spec) {
       Json forms = Json::array();
       forms.items.push_back(std::move(path));
       forms.items.push_back(object_schema(*spec.section, spec.section->description));
+      if (spec.other_section != nullptr) {
+        forms.items.push_back(object_schema(*spec.other_section, spec.other_section->description));
+      }
       j.set("description", Json::text(describe(spec) + " A file path, or the map inline."));
       j.set("oneOf", std::move(forms));
       return j;
@@ -198,6 +201,8 @@ const Section& section_of(ConfigKind kind) {
       return config::kVehicleSection;
     case ConfigKind::kGains:
       return config::kGainsSection;
+    case ConfigKind::kGainsFullPose:
+      return config::kFullPoseGainsSection;
   }
   unreachable();
 }

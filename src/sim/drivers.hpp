@@ -1,16 +1,23 @@
-// What drives a run, chosen once by simulate() from Scenario::control: the paper's controller in
-// closed loop, or a schedule of actuator commands in open loop. Each driver's command(t, state)
-// runs the stages ahead of the actuators for one step and returns what the rest of the step needs:
-//   closed loop: reference -> operating point (theorem hover, or the trim schedule) -> controller
-//   open loop:   the schedule entry in force at t
+// What drives a run, chosen once by simulate() from Scenario::control: the paper's controller or
+// the full-pose controller in closed loop, or a schedule of actuator commands in open loop. Each
+// driver's command(t, state) runs the stages ahead of the actuators for one step and returns what
+// the rest of the step needs:
+//   closed loop, law paper:     reference -> operating point (theorem hover, or the trim
+//                               schedule) -> controller
+//   closed loop, law full_pose: reference -> attitude target -> controller -> wrench allocation
+//   open loop:                  the schedule entry in force at t
+// `kAllocates` says whether the driver's command comes from the wrench allocation, whose
+// saturation the metrics then time.
 #pragma once
 
 #include <memory>
 #include <optional>
 
 #include "control/feedforward_memo.hpp"
+#include "tiltsim/control/full_pose_controller.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/paper_controller.hpp"
+#include "tiltsim/model/wrench_allocation.hpp"
 #include "tiltsim/sim/metrics.hpp"
 #include "tiltsim/sim/scenario.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
@@ -22,6 +29,7 @@ struct DriverOutput {
   ActuatorValues command;  // [rad/s], [rad] asked for over [t, t + dt), before limits and lags
   EulerAngles attitude;    // [rad] of state.q_WB as the controller measured it ({} open loop)
   const ReferenceSample* reference = nullptr;  // the reference at t; null in open loop
+  bool allocation_saturated = false;  // full pose: the allocation could not give the wrench
 };
 
 class ClosedLoopDriver {
@@ -42,10 +50,11 @@ class ClosedLoopDriver {
     const ControlOutput control =
         paper_controller(vehicle_, loop_.gains, reference_, hover,
                          feedforward_memo_.get(vehicle_, reference_, hover), state);
-    return {control.command, control.attitude, &reference_};
+    return {control.command, control.attitude, &reference_, false};
   }
 
   std::optional<SettlingSpec> settling() const { return settling_spec(loop_.reference); }
+  static constexpr bool kAllocates = false;
 
  private:
   const Vehicle& vehicle_;
@@ -56,15 +65,58 @@ class ClosedLoopDriver {
   FeedforwardMemo feedforward_memo_;
 };
 
+// controller.law: full_pose (full_pose_controller.hpp). The allocator (the effectiveness matrix of
+// the geometry and its factorisation) is built once; the attitude target changes only with the
+// schedule's attitude and rate, so it is recomputed only when they change (held attitudes: once).
+class FullPoseDriver {
+ public:
+  FullPoseDriver(const Vehicle& vehicle, const ClosedLoop& loop)
+      : vehicle_(vehicle), loop_(loop), allocator_(vehicle) {}
+
+  DriverOutput command(double t, const State& state) {
+    reference_ = loop_.reference.at(t);
+    if (!target_valid_ || !same(reference_.attitude, target_attitude_) ||
+        !same(reference_.attitude_rate, target_rate_)) {
+      target_ = attitude_target(reference_.attitude, reference_.attitude_rate);
+      target_attitude_ = reference_.attitude;
+      target_rate_ = reference_.attitude_rate;
+      target_valid_ = true;
+    }
+    const FullPoseOutput control = full_pose_controller(
+        vehicle_, loop_.full_pose_gains, allocator_, reference_, target_, previous_tilts_, state);
+    previous_tilts_ = control.command.tilts;
+    return {control.command, control.attitude, &reference_, control.saturated};
+  }
+
+  std::optional<SettlingSpec> settling() const { return settling_spec(loop_.reference); }
+  static constexpr bool kAllocates = true;
+
+ private:
+  static bool same(const EulerAngles& a, const EulerAngles& b) {
+    return a.roll == b.roll && a.pitch == b.pitch && a.yaw == b.yaw;
+  }
+
+  const Vehicle& vehicle_;
+  const ClosedLoop& loop_;
+  const WrenchAllocator allocator_;
+  ReferenceSample reference_;  // the last step's, which its DriverOutput points to
+  AttitudeTarget target_;      // of target_attitude_ and target_rate_
+  EulerAngles target_attitude_;
+  EulerAngles target_rate_;
+  bool target_valid_ = false;
+  RotorVector previous_tilts_ = RotorVector::Zero();  // [rad] the last command's
+};
+
 class OpenLoopDriver {
  public:
   explicit OpenLoopDriver(const OpenLoop& loop) : loop_(loop) {}
 
   DriverOutput command(double t, const State& /*state*/) const {
-    return {loop_.at(t), {}, nullptr};
+    return {loop_.at(t), {}, nullptr, false};
   }
 
   std::optional<SettlingSpec> settling() const { return std::nullopt; }
+  static constexpr bool kAllocates = false;
 
  private:
   const OpenLoop& loop_;

@@ -57,6 +57,16 @@ void MetricsAccumulator::add(double t, const State& state, const EulerAngles& at
     e.roll = std::max(e.roll, std::abs(wrap_angle(attitude.roll - reference->attitude.roll)));
     e.pitch = std::max(e.pitch, std::abs(wrap_angle(attitude.pitch - reference->attitude.pitch)));
     e.yaw = std::max(e.yaw, std::abs(wrap_angle(attitude.yaw - reference->attitude.yaw)));
+    // The rotation angle a between R_WB and the reference: the error quaternion q_ref^-1 q_WB has
+    // |vec| = sin(a / 2), increasing in a on [0, pi], so its maximum gives the largest angle.
+    const EulerAngles& r = reference->attitude;
+    if (r.roll != reference_attitude_.roll || r.pitch != reference_attitude_.pitch ||
+        r.yaw != reference_attitude_.yaw) {
+      reference_attitude_ = r;
+      q_W_ref_ = quaternion_from_euler(r);
+    }
+    const double s2 = (q_W_ref_.conjugate() * state.q_WB).vec().squaredNorm();
+    max_half_angle_sine_squared_ = std::max(max_half_angle_sine_squared_, s2);
     if (t >= m_.settling.t_start) {
       if (error > m_.settling.band) {
         in_band_since_.reset();
@@ -88,12 +98,17 @@ RunMetrics MetricsAccumulator::finish() const {
   if (m_.has_reference && m_.samples > 0) {
     out.rms_position_error = std::sqrt(sum_squared_error_ / static_cast<double>(m_.samples));
     if (in_band_since_) out.settling_time = *in_band_since_ - m_.settling.t_start;
+    // a = 2 asin(|vec|), |vec| clamped to 1 against the rounding of a unit quaternion.
+    out.max_attitude_angle_error =
+        2.0 * std::asin(std::min(1.0, std::sqrt(max_half_angle_sine_squared_)));
   }
   out.time_at_rotor_limit =
       TimeGrid(dt_, steps_at_limit_).time(steps_at_limit_);  // k dt, exact for dt = 1/n
   out.time_at_tilt_limit = TimeGrid(dt_, steps_at_tilt_limit_).time(steps_at_tilt_limit_);
   out.time_at_tilt_rate_limit =
       TimeGrid(dt_, steps_at_tilt_rate_limit_).time(steps_at_tilt_rate_limit_);
+  out.time_allocation_saturated =
+      TimeGrid(dt_, steps_allocation_saturated_).time(steps_allocation_saturated_);
   return out;
 }
 

@@ -35,6 +35,7 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
   StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground);
   const AbortCheck abort_check(scenario.sim.abort);
   MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(scenario.vehicle), driver.settling());
+  metrics.track_allocation(Driver::kAllocates);
   const long every = scenario.output.every;
   RunResult result;
   State state = scenario.initial;
@@ -55,6 +56,7 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     result.t_end = t;
     if (last) break;
     metrics.add_saturation(drive.saturated);
+    metrics.add_allocation_saturation(out.allocation_saturated);
     // -> dynamics -> integrator (the drive held over [t, t + dt)) -> ground contact
     dynamics.begin_step(state, drive);
     State next = step(scenario.sim.integrator, state, grid.dt(), dynamics);
@@ -78,6 +80,9 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
 RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn& progress) {
   const TimeGrid grid = time_grid(scenario);
   if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
+    if (loop->law == ControlLaw::kFullPose) {
+      return run(scenario, grid, FullPoseDriver(scenario.vehicle, *loop), sink, progress);
+    }
     return run(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), sink, progress);
   }
   return run(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink, progress);

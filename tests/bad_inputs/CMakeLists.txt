@@ -36,6 +36,12 @@ set(TILTSIM_BAD_INPUT_CASES
   file_vehicle_missing
   file_vehicle_unreadable
   file_vehicle_utf16
+  full_pose_attitude_infeasible
+  full_pose_gain_zero
+  full_pose_missing_gains
+  full_pose_paper_gains
+  full_pose_unknown_law
+  full_pose_with_hover
   inf_duration
   initial_outside_abort
   length_inertia_two

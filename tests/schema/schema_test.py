@@ -28,7 +28,7 @@ import tempfile
 
 TILTSIM, SOURCE = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 SCRATCH = tempfile.mkdtemp(prefix="tiltsim_schema_test.")
-KINDS = ("scenario", "vehicle", "gains")
+KINDS = ("scenario", "vehicle", "gains", "gains_full_pose")
 passed = failed = 0
 
 
@@ -79,6 +79,14 @@ bad = subprocess.run([TILTSIM, "schema", "scenarios"], capture_output=True)
 check("tiltsim schema with an unknown kind exits 2", bad.returncode == 2)
 
 
+def gains_kind(scenario):
+    """The kind of a scenario's gains file: that of its controller.law (the loader reads the gains
+    with the table of the law)."""
+    controller = scenario.get("controller")
+    law = controller.get("law") if isinstance(controller, dict) else None
+    return "gains_full_pose" if law == "full_pose" else "gains"
+
+
 def errors(kind, path, search):
     """The schema errors of the file `path` read as `kind`, and of the vehicle and gains files a
     scenario names (found relative to each directory of `search`, as the loader does relative to
@@ -95,7 +103,8 @@ def errors(kind, path, search):
             for base in search:
                 candidate = os.path.join(base, ref)
                 if os.path.isfile(candidate):
-                    found += errors(key, candidate, [])
+                    kind_of_file = gains_kind(document) if key == "gains" else key
+                    found += errors(kind_of_file, candidate, [])
                     break
     return found
 
@@ -129,7 +138,7 @@ for folder, kind_of in (("configs", None), ("scenarios", "scenario")):
 # checks a schema cannot make (finiteness, increasing times, cross-checks) are left out.
 CHOSEN = re.compile(
     r": (unknown key|missing required key|expected (a |an |true|\d+ numbers|\[min)"
-    r"|unknown (integrator|model|hover mode) '|(element \d+ )?(min |max )?must (be [<>]=? |lie in )"
+    r"|unknown (integrator|model|hover mode|control law) '|(element \d+ )?(min |max )?must (be [<>]=? |lie in )"
     r"|must not be empty|not allowed together with)")
 NOT_A_SCHEMA_CHECK = {
     # 1e999 is a number to YAML; that it overflows a double is the loader's finiteness check.

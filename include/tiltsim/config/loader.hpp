@@ -36,12 +36,14 @@ Scenario load_scenario_text(std::string_view text, const std::string& virtual_pa
 Vehicle load_vehicle_text(std::string_view text, const std::string& virtual_path);
 Gains load_gains_text(std::string_view text, const std::string& virtual_path);
 
-enum class ConfigKind { kScenario, kVehicle, kGains };
+// kGains: the paper law's gains; kGainsFullPose: those of controller.law full_pose.
+enum class ConfigKind { kScenario, kVehicle, kGains, kGainsFullPose };
 
-inline constexpr EnumNames<ConfigKind, 3> kConfigKindNames = {{
+inline constexpr EnumNames<ConfigKind, 4> kConfigKindNames = {{
     {ConfigKind::kScenario, "scenario"},
     {ConfigKind::kVehicle, "vehicle"},
     {ConfigKind::kGains, "gains"},
+    {ConfigKind::kGainsFullPose, "gains_full_pose"},
 }};
 static_assert(lists_each_enumerator_in_order(kConfigKindNames));
 
@@ -49,7 +51,8 @@ constexpr std::string_view config_kind_name(ConfigKind kind) {
   return enum_name(kConfigKindNames, kind);
 }
 
-// Tells a scenario (has `sim`), a vehicle (has `mass`) and a gains file (has `kp_phi`) apart.
+// Tells a scenario (has `sim`), a vehicle (has `mass`), a gains file (has `kp_phi`) and a
+// full-pose gains file (has `kp_attitude`) apart.
 ConfigKind detect_config_kind(const std::string& path);
 
 // Loads and validates `path` as whatever kind it is; returns the kind.

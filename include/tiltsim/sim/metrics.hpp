@@ -49,6 +49,10 @@ struct RunMetrics {
   double max_position_error = 0.0;    // [m]
   double max_position_error_t = 0.0;  // [s]
   EulerAngles max_attitude_error;     // [rad] per axis, wrapped to (-pi, pi] before |.|
+  // [rad] the largest rotation angle between the attitude and its reference (R_WB against
+  // R_WB(reference.attitude)), in [0, pi]: for law full_pose the schedule to hold, for law paper
+  // its hover-attitude reference.
+  double max_attitude_angle_error = 0.0;
   SettlingSpec settling;
   std::optional<double> settling_time;  // [s] after settling.t_start; empty if not settled by t_end
   // Actuators (applied values).
@@ -58,6 +62,10 @@ struct RunMetrics {
   double time_at_rotor_limit = 0.0;      // [s] steps with any rotor's command clamped, times dt
   double time_at_tilt_limit = 0.0;       // [s] steps with any tilt command clamped, times dt
   double time_at_tilt_rate_limit = 0.0;  // [s] steps with a servo held at its slew limit, times dt
+  // The wrench allocation (law full_pose): steps over which it could not give the controller's
+  // wrench within the limits, times dt. `tracks_allocation` false: the run has no allocation.
+  bool tracks_allocation = false;
+  double time_allocation_saturated = 0.0;  // [s]
 };
 
 class MetricsAccumulator {
@@ -74,6 +82,12 @@ class MetricsAccumulator {
 
   // The tilt limits that bound over the step just started (actuators.hpp); called once per step.
   void add_saturation(const ActuatorSaturation& saturated);
+  // Whether the run's commands come from the wrench allocation (before the first add), and, once
+  // per step, whether it saturated.
+  void track_allocation(bool allocates) { m_.tracks_allocation = allocates; }
+  void add_allocation_saturation(bool saturated) {
+    if (saturated) ++steps_allocation_saturated_;
+  }
   RunMetrics finish() const;
 
  private:
@@ -84,6 +98,11 @@ class MetricsAccumulator {
   long steps_at_limit_ = 0;
   long steps_at_tilt_limit_ = 0;
   long steps_at_tilt_rate_limit_ = 0;
+  long steps_allocation_saturated_ = 0;
+  // The reference attitude as a quaternion, recomputed only when the reference attitude changes.
+  EulerAngles reference_attitude_;
+  Eigen::Quaterniond q_W_ref_ = Eigen::Quaterniond::Identity();
+  double max_half_angle_sine_squared_ = 0.0;  // max |vec(q_ref^-1 q_WB)|^2 = sin^2(angle / 2)
 };
 
 }  // namespace tiltsim

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "tiltsim/control/full_pose_controller.hpp"
 #include "tiltsim/control/gains.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/reference.hpp"
@@ -32,9 +33,13 @@ struct OutputSettings {
 };
 
 struct ClosedLoop {
-  Gains gains;
-  HoverMode hover = HoverMode::kTheorem;
-  Reference reference;  // hover == kTrim: simulate() flies the trims along reference.attitude()
+  ControlLaw law = ControlLaw::kPaper;    // controller.law
+  Gains gains;                            // law == kPaper
+  HoverMode hover = HoverMode::kTheorem;  // law == kPaper only
+  FullPoseGains full_pose_gains;          // law == kFullPose
+  // hover == kTrim: simulate() flies the trims along reference.attitude(); law == kFullPose: the
+  // attitude schedule is the attitude to hold, independent of the position.
+  Reference reference;
 };
 
 // One entry of an open-loop schedule: `command` is held from t until the next entry's t.
