@@ -24,6 +24,7 @@ add_executable(tiltsim_tests
   unit/model/test_actuator_models.cpp
   unit/model/test_actuators.cpp
   unit/model/test_allocation.cpp
+  unit/model/test_wrench_allocation.cpp
   unit/model/test_ground.cpp
   unit/model/test_paper_dynamics.cpp
   unit/model/test_rigid_body.cpp
