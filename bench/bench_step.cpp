@@ -4,7 +4,9 @@
 // nothing and only the first and last samples are written, so `per_step` is the mean cost of one
 // step over the mission, without output.
 //
-// A new model, integrator or hover feedforward is one line in its table below.
+// A new model, integrator or hover feedforward is one line in its table below. The full-pose law
+// (controller.law: full_pose, scenarios/fullpose_paper_pitch18.yaml: the same mission) runs as
+// BM_Step/<model>/<integrator>/full_pose beside the paper law's, in the same benchmark run.
 #include <benchmark/benchmark.h>
 
 #include <functional>
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "bench_fixtures.hpp"
+#include "tiltsim/config/loader.hpp"
 #include "tiltsim/sim/time_grid.hpp"
 #include "tiltsim/trim/trim.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
@@ -75,6 +78,15 @@ void register_step_benchmarks() {
           run_mission(st, scenario);
         })->Unit(benchmark::kMillisecond);
       }
+      Scenario full_pose = load_scenario(source_path("scenarios/fullpose_paper_pitch18.yaml"));
+      model.apply(full_pose);
+      integrator.apply(full_pose);
+      full_pose.output.every = TimeGrid::steps_for(full_pose.sim.dt, full_pose.sim.duration);
+      const std::string name =
+          std::string("BM_Step/") + model.name + "/" + integrator.name + "/full_pose";
+      benchmark::RegisterBenchmark(name.c_str(), [full_pose](benchmark::State& st) {
+        run_mission(st, full_pose);
+      })->Unit(benchmark::kMillisecond);
     }
   }
 }

@@ -100,6 +100,7 @@ add_executable(tiltsim_verification
   verification/test_convergence.cpp
   verification/test_actuator_response.cpp
   verification/test_every_model.cpp
+  verification/test_full_pose.cpp
 )
 target_link_libraries(tiltsim_verification PRIVATE tiltsim_verification_cases Catch2::Catch2 tiltsim_options)
 target_compile_definitions(tiltsim_verification PRIVATE TILTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

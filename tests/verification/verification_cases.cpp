@@ -306,7 +306,12 @@ std::vector<std::string> shipped_scenarios() {
           "scenarios/paper_pitch18_actuators.yaml",
           "scenarios/hover.yaml",
           "scenarios/roll_hover.yaml",
-          "scenarios/open_loop_climb.yaml"};
+          "scenarios/open_loop_climb.yaml",
+          "scenarios/fullpose_paper_pitch18.yaml",
+          "scenarios/fullpose_paper_pitch18_actuated.yaml",
+          "scenarios/fullpose_hover_30_30.yaml",
+          "scenarios/fullpose_translate_level.yaml",
+          "scenarios/fullpose_attitude_sweep.yaml"};
 }
 
 }  // namespace tiltsim::verification
