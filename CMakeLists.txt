@@ -47,6 +47,7 @@ add_library(tiltsim_core STATIC
   # model/
   src/model/actuators.cpp
   src/model/allocation.cpp
+  src/model/plane_search.cpp
   src/model/wrench_allocation.cpp
   src/model/ground.cpp
   src/model/paper_dynamics.cpp

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/allocation.hpp"
@@ -72,6 +73,30 @@ class WrenchAllocator {
   int null_space_dimension() const { return null_dim_; }
 
  private:
+  // Rotor i's admissible set in its (s_i, c_i) plane: the tilt wedge n_j . (s_i, c_i) <= 0 and the
+  // speed disc |(s_i, c_i)| <= Kf w_max^2 (Eq. (C6)).
+  struct RotorLimits {
+    bool healthy = true;                          // effectiveness > 0
+    int wedge_count = 0;                          // half-planes of the tilt wedge (1 to 3)
+    Eigen::Vector2d normals[3];                   // unit normals in the (s_i, c_i) plane
+    double force_max = 0.0;                       // [N] Kf w_max^2 (infinite without a speed limit)
+    double force_min = 0.0;                       // [N] Kf w_min^2 (applied by clamping, Eq. (C9))
+    Eigen::Matrix2d M = Eigen::Matrix2d::Zero();  // rows of N for (s_i, c_i)
+    Eigen::Matrix2d M_inverse = Eigen::Matrix2d::Zero();  // its inverse (when invertible)
+    bool M_invertible = false;
+    Eigen::Vector2d wedge_normals_z[3];  // M^T n_j: the wedge in the null-space coordinates
+  };
+
+  // The admissible X of A X = w nearest the minimum-norm one (Eq. (C4)-(C7)); with `any_point`
+  // any admissible X (a feasibility test). nullopt when there is none.
+  std::optional<AllocationVector> solve(const WrenchVector& w, bool any_point) const;
+  // X respects every rotor's limits within `tol` [N], and A X = w.
+  bool admissible(const AllocationVector& X, const WrenchVector& w, double tol) const;
+  // [N] the tolerance of the limits for a problem whose minimum-norm solution is X0.
+  double tolerance(const AllocationVector& X0) const;
+  // Eq. (C8): the prioritised fallback when no admissible X gives w.
+  AllocationVector fallback(const WrenchVector& w) const;
+
   Vehicle vehicle_;
   RotorVector effectiveness_;
   EffectivenessMatrix A_;
@@ -80,7 +105,13 @@ class WrenchAllocator {
   // Orthonormal basis of the null space of A over the healthy rotors (first null_dim_ columns).
   Eigen::Matrix<double, 2 * kNumRotors, 2> N_;
   int null_dim_ = 0;
-  double force_scale_ = 1.0;  // [N] weight m g, scale of the tolerances
+  bool full_rank_ = true;  // rank A = 6: every w has solutions
+  RotorLimits rotors_[kNumRotors];
+  double tilt_min_ = -kTiltDomain;  // [rad]
+  double tilt_max_ = kTiltDomain;   // [rad]
+  double speed_min_ = 0.0;          // [rad/s]
+  double speed_max_ = 0.0;          // [rad/s] (infinite without a limit)
+  double force_scale_ = 1.0;        // [N] weight m g, scale of the tolerances
 };
 
 }  // namespace tiltsim
