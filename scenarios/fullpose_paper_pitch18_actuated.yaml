@@ -1,11 +1,11 @@
 # yaml-language-server: $schema=../schemas/scenario.schema.json
-# The paper's mission (scenarios/paper_pitch18.yaml: same waypoints, same 0 -> 18 deg pitch
-# schedule) flown by the full-pose controller (docs/control.md, section 2): the attitude schedule is
-# the attitude to hold while the vehicle translates. Start at (0.1, 0.05, 0), vertical take-off to
-# 1 m, then horizontal flight to (6.5, 0.3, 1). Pitch 0 deg until t = 1 s, ramping linearly to 18
-# deg at t = 4 s and held; roll 0. Forward Euler, as in the paper.
+# The paper's mission (scenarios/fullpose_paper_pitch18.yaml: same waypoints, same 0 -> 18 deg
+# pitch schedule) flown by the full-pose controller (docs/control.md, section 2) on the vehicle with
+# real actuators: motor and servo lags, +-45 deg tilt range, slew limit, rotor-speed limits, rotor
+# inertia. The attitude loop is slower (configs/gains_full_pose_actuated.yaml: the servo lag).
+# Forward Euler.
 vehicle: ../configs/vehicle_actuated.yaml
-gains: ../configs/gains_full_pose.yaml
+gains: ../configs/gains_full_pose_actuated.yaml
 controller: {law: full_pose}
 sim: {dt: 0.001, duration: 12.0, integrator: euler}
 output: {every: 1}
