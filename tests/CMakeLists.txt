@@ -11,6 +11,7 @@ add_executable(tiltsim_tests
   unit/config/test_loader_text.cpp
   unit/config/test_model_keys.cpp
   unit/config/test_overrides.cpp
+  unit/control/test_full_pose_controller.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
   unit/core/test_enum_names.cpp

@@ -15,6 +15,7 @@ max_position_error_t_s: 6.039
 max_roll_error_deg: 0.35397504611242725
 max_pitch_error_deg: 9.102757724566107
 max_yaw_error_deg: 0.8588604689887601
+max_attitude_error_deg: 9.157666596611152
 settling_start_s: 9
 settling_band_m: 0.12809761902549166
 settling_time_s: 0
@@ -22,4 +23,5 @@ max_rotor_speed_rad_s: 687.788531653398
 max_rotor_speed_t_s: 7.958
 rotor_speed_min_rad_s: 0
 rotor_speed_max_rad_s: null
+time_allocation_saturated_s: null
 time_at_rotor_limit_s: 0

@@ -70,6 +70,8 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(tracked("max_roll_error_deg", rad_to_deg(m.max_attitude_error.roll)));
   f.push_back(tracked("max_pitch_error_deg", rad_to_deg(m.max_attitude_error.pitch)));
   f.push_back(tracked("max_yaw_error_deg", rad_to_deg(m.max_attitude_error.yaw)));
+  // Closed loop, both laws: the largest rotation angle between the attitude and its reference.
+  f.push_back(tracked("max_attitude_error_deg", rad_to_deg(m.max_attitude_angle_error)));
   f.push_back(tracked("settling_start_s", m.settling.t_start));
   f.push_back(tracked("settling_band_m", m.settling.band));
   f.push_back(tracking ? optional_number("settling_time_s", m.settling_time)
@@ -78,13 +80,11 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(number("max_rotor_speed_t_s", m.max_rotor_speed_t));
   f.push_back(number("rotor_speed_min_rad_s", m.rotor_limits.min));
   f.push_back(number("rotor_speed_max_rad_s", m.rotor_limits.max));  // null: no upper limit
-  f.push_back(number("time_at_rotor_limit_s", m.time_at_rotor_limit));
   // law full_pose only (null otherwise): the time the wrench allocation saturated.
   f.push_back(m.tracks_allocation
                   ? number("time_allocation_saturated_s", m.time_allocation_saturated)
                   : null("time_allocation_saturated_s"));
-  // Closed loop, both laws: the largest rotation angle between the attitude and its reference.
-  f.push_back(tracked("max_attitude_error_deg", rad_to_deg(m.max_attitude_angle_error)));
+  f.push_back(number("time_at_rotor_limit_s", m.time_at_rotor_limit));
   f.push_back(number("wall_time_s", wall_time));
   return f;
 }

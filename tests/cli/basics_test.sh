@@ -175,8 +175,10 @@ expect_stderr "a missing scenario file is named" "$WORK/does_not_exist.yaml: can
 
 # ---- validate ------------------------------------------------------------------------------
 expect_exit "validate on every shipped file exits 0" 0 "$TILTSIM" validate configs/vehicle.yaml configs/gains.yaml \
-  scenarios/paper_pitch18.yaml scenarios/hover.yaml scenarios/roll_hover.yaml scenarios/open_loop_climb.yaml
+  scenarios/paper_pitch18.yaml scenarios/hover.yaml scenarios/roll_hover.yaml scenarios/open_loop_climb.yaml \
+  configs/gains_full_pose.yaml scenarios/fullpose_paper_pitch18.yaml scenarios/fullpose_hover_30_30.yaml
 expect_stderr "validate reports each file's kind" "configs/gains.yaml: ok (gains)"
+expect_stderr "validate tells full-pose gains apart" "configs/gains_full_pose.yaml: ok (gains_full_pose)"
 
 expect_exit "validate with one bad file exits 2" 2 "$TILTSIM" validate scenarios/hover.yaml "$WORK/bad.yaml"
 expect_stderr "validate still reports the good file" "scenarios/hover.yaml: ok (scenario)"

@@ -132,7 +132,10 @@ TEST_CASE("the paper scenario loads as Sec. IV's set-up", "[config]") {
 }
 
 TEST_CASE("every shipped scenario loads, and validate tells the kinds apart", "[config]") {
-  for (const char* name : {"paper_pitch18", "hover", "roll_hover", "open_loop_climb"}) {
+  for (const char* name :
+       {"paper_pitch18", "hover", "roll_hover", "open_loop_climb", "fullpose_paper_pitch18",
+        "fullpose_paper_pitch18_actuated", "fullpose_hover_30_30", "fullpose_translate_level",
+        "fullpose_attitude_sweep"}) {
     const std::string path = source_path(std::string("scenarios/") + name + ".yaml");
     INFO(path);
     CHECK(load_scenario(path).name == name);
@@ -140,6 +143,10 @@ TEST_CASE("every shipped scenario loads, and validate tells the kinds apart", "[
   }
   CHECK(validate_config_file(source_path("configs/vehicle.yaml")) == ConfigKind::kVehicle);
   CHECK(validate_config_file(source_path("configs/gains.yaml")) == ConfigKind::kGains);
+  for (const char* gains :
+       {"configs/gains_full_pose.yaml", "configs/gains_full_pose_actuated.yaml"}) {
+    CHECK(validate_config_file(source_path(gains)) == ConfigKind::kGainsFullPose);
+  }
 }
 
 TEST_CASE("an open-loop scenario loads its schedule, converting tilts to radians", "[config]") {

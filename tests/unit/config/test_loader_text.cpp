@@ -38,7 +38,8 @@ open_loop:
 }  // namespace
 
 TEST_CASE("loading a shipped file from text gives what loading it from disk gives") {
-  for (const char* name : {"paper_pitch18", "hover", "roll_hover", "open_loop_climb"}) {
+  for (const char* name : {"paper_pitch18", "hover", "roll_hover", "open_loop_climb",
+                           "fullpose_paper_pitch18", "fullpose_hover_30_30"}) {
     const std::string path = kSource + "/scenarios/" + name + ".yaml";
     const Scenario from_file = load_scenario(path);
     const Scenario from_text = load_scenario_text(slurp(path), path);

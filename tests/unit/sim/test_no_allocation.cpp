@@ -172,7 +172,8 @@ TEST_CASE("the allocation counter sees malloc") {
 #endif
 
 TEST_CASE("simulate() allocates nothing after the first step") {
-  const char* name = GENERATE("paper_pitch18.yaml", "roll_hover.yaml", "open_loop_climb.yaml");
+  const char* name = GENERATE("paper_pitch18.yaml", "roll_hover.yaml", "open_loop_climb.yaml",
+                              "fullpose_paper_pitch18.yaml");
   const Integrator integrator = GENERATE(Integrator::kEuler, Integrator::kRk4);
   Scenario scenario = load(name);
   scenario.sim.integrator = integrator;
