@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixtures.hpp"
+#include "tiltsim/control/full_pose_controller.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/paper_controller.hpp"
 #include "tiltsim/core/frames.hpp"
@@ -67,6 +68,55 @@ void BM_PaperController(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_PaperController);
+
+// The full-pose controller at the same state (controller.law: full_pose): the position and
+// attitude loops with the wrench allocation (BM_FullPoseController), and the loops alone, without
+// the allocation (BM_FullPoseLoops). The attitude target is made when the schedule's attitude
+// changes (FullPoseDriver), as the paper law's feedforward is.
+void BM_FullPoseController(benchmark::State& st) {
+  const Vehicle& vehicle = paper_scenario().vehicle;
+  const ReferenceSample reference = paper_closed_loop().reference.at(ramp_flight_point().t);
+  const AttitudeTarget target = attitude_target(reference.attitude, reference.attitude_rate);
+  const WrenchAllocator allocator(vehicle);
+  const FullPoseGains gains{{16, 16, 16}, {8, 8, 8}, {1600, 1600, 1600}, {80, 80, 80}};
+  State state = ramp_flight_point().state;
+  const RotorVector previous = state.actuators.tilts;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(state);
+    FullPoseOutput out =
+        full_pose_controller(vehicle, gains, allocator, reference, target, previous, state);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_FullPoseController);
+
+void BM_FullPoseLoops(benchmark::State& st) {
+  const Vehicle& vehicle = paper_scenario().vehicle;
+  const ReferenceSample reference = paper_closed_loop().reference.at(ramp_flight_point().t);
+  const AttitudeTarget target = attitude_target(reference.attitude, reference.attitude_rate);
+  const FullPoseGains gains{{16, 16, 16}, {8, 8, 8}, {1600, 1600, 1600}, {80, 80, 80}};
+  State state = ramp_flight_point().state;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(state);
+    const Eigen::Matrix3d R_WB = state.q_WB.toRotationMatrix();
+    Wrench w;
+    w.f_B = R_WB.transpose() * position_force_W(vehicle, gains, reference, state);
+    w.tau_B = attitude_torque_B(vehicle, gains, target, R_WB, state.w_WB_B);
+    benchmark::DoNotOptimize(w);
+  }
+}
+BENCHMARK(BM_FullPoseLoops);
+
+void BM_AttitudeTarget(benchmark::State& st) {
+  const ReferenceSample reference = paper_closed_loop().reference.at(ramp_flight_point().t);
+  EulerAngles e = reference.attitude;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(e);
+    AttitudeTarget target = attitude_target(e, reference.attitude_rate);
+    benchmark::DoNotOptimize(target);
+  }
+}
+BENCHMARK(BM_AttitudeTarget);
 
 void BM_EulerFromQuaternion(benchmark::State& st) {
   Eigen::Quaterniond q = ramp_flight_point().state.q_WB;
