@@ -61,6 +61,7 @@ add_library(tiltsim_core STATIC
   src/control/reference.cpp
   # trim/
   src/trim/envelope.cpp
+  src/trim/independent_trim.cpp
   src/trim/trim.cpp
   src/trim/trim_equations.cpp
   src/trim/trim_schedule.cpp

@@ -10,6 +10,7 @@ add_executable(tiltsim_bench
   bench_csv.cpp
   bench_config.cpp
   bench_libm.cpp
+  bench_allocation.cpp
 )
 target_link_libraries(tiltsim_bench PRIVATE tiltsim_core benchmark::benchmark tiltsim_options)
 target_compile_definitions(tiltsim_bench PRIVATE TILTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -35,6 +35,7 @@ add_executable(tiltsim_tests
   unit/sim/test_metrics.cpp
   unit/sim/test_simulation.cpp
   unit/sim/test_step_warnings.cpp
+  unit/trim/test_independent_trim.cpp
   unit/trim/test_trim.cpp
 )
 # Unit tests see the private headers (src/) and the shared fixtures (support/).
@@ -83,6 +84,9 @@ foreach(scenario hover roll_hover paper_pitch18 open_loop_climb)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 add_test(NAME cli_trim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/trim_test.sh $<TARGET_FILE:tiltsim>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_independent_tilts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/independent_tilts_test.sh $<TARGET_FILE:tiltsim>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Verification suite (tests/verification): cases with independent references, asserted by

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "help_text.hpp"
 #include "tiltsim/config/loader.hpp"
@@ -12,6 +15,7 @@
 #include "tiltsim/io/csv_writer.hpp"
 #include "tiltsim/io/envelope_csv.hpp"
 #include "tiltsim/io/output_file.hpp"
+#include "tiltsim/trim/independent_trim.hpp"
 
 namespace tiltsim::cli {
 
@@ -21,13 +25,19 @@ CLI::App* add_envelope_subcommand(CLI::App& app, EnvelopeOptions& options) {
   cmd->add_option("--step-deg", options.step_deg, "Grid step [deg] (default 1)");
   cmd->add_option("--max-deg", options.max_deg,
                   "Roll and pitch run from -MAX to MAX [deg], MAX in (0, 90) (default 60)");
+  std::vector<std::string> couplings;
+  for (const auto& entry : kTiltCouplingNames) couplings.emplace_back(entry.name);
+  cmd->add_option("--tilts", options.tilts,
+                  "paired: theta3 = -theta1, theta4 = -theta2 (default) | independent: four tilts")
+      ->check(CLI::IsMember(couplings));
   cmd->add_option("-o,--output", options.output_path,
                   "Output CSV (default: envelope.csv here; '-' for stdout)");
   cmd->footer(help_footer({
       {"Output",
        {"One CSV row per attitude of the grid: which attitudes can be held, and their trims;",
         "on stderr how many can be held. scripts/plot_envelope.py draws it."}},
-      examples({"tiltsim envelope configs/vehicle.yaml --step-deg 5 -o envelope.csv"}),
+      examples({"tiltsim envelope configs/vehicle.yaml --step-deg 5 -o envelope.csv",
+                "tiltsim envelope configs/vehicle_actuated.yaml --tilts independent -o env.csv"}),
   }));
   return cmd;
 }
@@ -45,10 +55,13 @@ ExitCode envelope_command(const EnvelopeOptions& options) {
         fmt::format("--step-deg: must be > 0 and at least --max-deg / 500 = {} (got {})",
                     options.max_deg / 500.0, options.step_deg));
   }
+  const std::optional<TiltCoupling> coupling = tilt_coupling_from_name(options.tilts);
+  if (!coupling) throw InputError(fmt::format("--tilts: unknown coupling '{}'", options.tilts));
   EnvelopeGrid grid;
   grid.max_deg = options.max_deg;
   grid.step_deg = options.step_deg;
-  const std::vector<EnvelopePoint> points = compute_envelope(vehicle, grid, trim_limits(vehicle));
+  const std::vector<EnvelopePoint> points =
+      compute_envelope(vehicle, grid, trim_limits(vehicle), *coupling);
   OutputFile file(options.output_path);  // one that cannot be opened: OutputError, kBadInput
   try {
     CsvWriter writer(file.get(), options.output_path);

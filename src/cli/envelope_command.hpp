@@ -14,6 +14,7 @@ struct EnvelopeOptions {
   double step_deg = 1.0;                     // [deg]
   double max_deg = 60.0;                     // [deg]
   std::string output_path = "envelope.csv";  // "-": stdout
+  std::string tilts = "paired";              // paired | independent
 };
 
 // Registers the subcommand on `app`, filling `options` when parsed.

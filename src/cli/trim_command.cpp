@@ -12,6 +12,7 @@
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/io/document_writer.hpp"
+#include "tiltsim/trim/independent_trim.hpp"
 #include "tiltsim/trim/trim.hpp"
 
 namespace tiltsim::cli {
@@ -67,9 +68,13 @@ DocumentValue theorem_report(const Vehicle& vehicle, const Trim& trim) {
   return DocumentValue::of(std::move(fields));
 }
 
-std::string note(const Vehicle& vehicle, const Trim& trim) {
+std::string note(const Vehicle& vehicle, const Trim& trim, TiltCoupling coupling) {
   std::vector<std::string> notes;
-  if (!trim.unique) {
+  if (coupling == TiltCoupling::kIndependent) {
+    notes.push_back(
+        "independent tilts: the equilibria form a plane (eight inputs, six equations); this is "
+        "its admissible point nearest the minimum-norm one (docs/control.md, Allocation)");
+  } else if (!trim.unique) {
     notes.push_back(
         "Km = 0: the thrust split between the pairs 1-3 and 2-4 is free (a one-parameter family "
         "of trims); this is its member with four equal rotor speeds, the theorems'");
@@ -84,6 +89,12 @@ std::string note(const Vehicle& vehicle, const Trim& trim) {
   std::string out;
   for (const std::string& n : notes) out += (out.empty() ? "" : "; ") + n;
   return out;
+}
+
+std::vector<std::string> coupling_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kTiltCouplingNames) names.emplace_back(entry.name);
+  return names;
 }
 
 std::vector<std::string> format_names() {
@@ -103,6 +114,9 @@ CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options) {
   cmd->add_option("--yaw-deg", options.yaw_deg, "Yaw [deg] (does not change the trim)");
   cmd->add_option("--format", options.format, "Output: yaml | json | text")
       ->check(CLI::IsMember(format_names()));
+  cmd->add_option("--tilts", options.tilts,
+                  "paired: theta3 = -theta1, theta4 = -theta2 (default) | independent: four tilts")
+      ->check(CLI::IsMember(coupling_names()));
   cmd->footer(help_footer({
       {"Exit status",
        {
@@ -112,7 +126,9 @@ CLI::App* add_trim_subcommand(CLI::App& app, TrimOptions& options) {
            "2  bad input",
        }},
       examples({"tiltsim trim configs/vehicle.yaml --roll-deg 0 --pitch-deg 18",
-                "tiltsim trim configs/vehicle.yaml --roll-deg 10 --pitch-deg 12 --format json"}),
+                "tiltsim trim configs/vehicle.yaml --roll-deg 10 --pitch-deg 12 --format json",
+                "tiltsim trim configs/vehicle_actuated.yaml --roll-deg 0 --pitch-deg 30 --tilts "
+                "independent"}),
   }));
   return cmd;
 }
@@ -126,7 +142,11 @@ ExitCode trim_command(const TrimOptions& options) {
   const std::optional<DocumentFormat> format = document_format_from_name(options.format);
   if (!format) throw InputError(fmt::format("--format: unknown format '{}'", options.format));
 
-  const TrimResult result = solve_trim(vehicle, attitude, trim_limits(vehicle));
+  const std::optional<TiltCoupling> coupling = tilt_coupling_from_name(options.tilts);
+  if (!coupling) throw InputError(fmt::format("--tilts: unknown coupling '{}'", options.tilts));
+
+  const TrimResult result =
+      solve_trim(vehicle, attitude, trim_limits(vehicle), TrimSearch{}, *coupling);
   Document doc = {
       {"vehicle", DocumentValue::of(options.vehicle_path), ""},
       // The degrees given, not their round trip through radians (15 would read 14.999999999999998).
@@ -140,7 +160,7 @@ ExitCode trim_command(const TrimOptions& options) {
     doc.push_back({"unique", DocumentValue::boolean(trim.unique), ""});
     for (DocumentField& f : actuator_fields(trim)) doc.push_back(std::move(f));
     doc.push_back({"theorem", theorem_report(vehicle, trim), "Theorems 1-2: Eq. (14), (21)"});
-    const std::string n = note(vehicle, trim);
+    const std::string n = note(vehicle, trim, *coupling);
     if (!n.empty()) doc.push_back({"note", DocumentValue::of(n), ""});
     std::fputs(render_document(doc, *format).c_str(), stdout);
     return ExitCode::kOk;

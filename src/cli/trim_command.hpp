@@ -15,6 +15,7 @@ struct TrimOptions {
   double pitch_deg = 0.0;  // [deg]
   double yaw_deg = 0.0;    // [deg]
   std::string format = "yaml";
+  std::string tilts = "paired";  // paired | independent (trim/independent_trim.hpp)
 };
 
 // Registers the subcommand on `app`, filling `options` when parsed.

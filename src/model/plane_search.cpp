@@ -14,26 +14,26 @@ namespace {
 // of [0, 2 pi): its roots (at most 4) are separated by more than 2 pi / kTrigSamples except at a
 // near-double root, where the constraint boundaries are (almost) tangent.
 constexpr int kTrigSamples = 32;
-constexpr int kMaxRefineIterations = 100;
+constexpr int kMaxRefineIterations = 60;
 
 struct Trig2 {
   double c0, c1, s1, c2, s2;
-  double value(double phi) const {
-    return c0 + c1 * std::cos(phi) + s1 * std::sin(phi) + c2 * std::cos(2 * phi) +
-           s2 * std::sin(2 * phi);
-  }
-  double derivative(double phi) const {
-    return -c1 * std::sin(phi) + s1 * std::cos(phi) - 2 * c2 * std::sin(2 * phi) +
-           2 * s2 * std::cos(2 * phi);
+  // f and f' at phi from one sin/cos pair (double-angle identities for 2 phi).
+  void evaluate(double phi, double& f, double& df) const {
+    const double c = std::cos(phi), s = std::sin(phi);
+    const double cc = c * c - s * s, ss = 2.0 * s * c;
+    f = c0 + c1 * c + s1 * s + c2 * cc + s2 * ss;
+    df = -c1 * s + s1 * c - 2.0 * c2 * ss + 2.0 * s2 * cc;
   }
 };
 
 // A root of f in [lo, hi] with f(lo) f(hi) < 0: Newton steps kept inside the bracket, bisection
-// otherwise, until the bracket cannot shrink.
+// otherwise, until a step no longer moves the iterate beyond rounding.
 double refine(const Trig2& f, double lo, double hi, double f_lo) {
   double x = 0.5 * (lo + hi);
   for (int it = 0; it < kMaxRefineIterations; ++it) {
-    const double fx = f.value(x);
+    double fx = 0.0, d = 0.0;
+    f.evaluate(x, fx, d);
     if (fx == 0.0) return x;
     if ((fx < 0.0) == (f_lo < 0.0)) {
       lo = x;
@@ -41,11 +41,11 @@ double refine(const Trig2& f, double lo, double hi, double f_lo) {
     } else {
       hi = x;
     }
-    const double d = f.derivative(x);
-    double next = d != 0.0 ? x - fx / d : lo;
+    double next = d != 0.0 ? x - fx / d : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (next == x || !(hi - lo > 4 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(x))))
+    if (std::abs(next - x) <= 4 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(x))) {
       return next;
+    }
     x = next;
   }
   return x;
@@ -132,8 +132,52 @@ bool PlaneRegion::contains(const Eigen::Vector2d& z, double tolerance) const {
   return true;
 }
 
+bool PlaneRegion::within_lines(const Eigen::Vector2d& z, double tolerance) const {
+  for (int j = 0; j < line_count_; ++j) {
+    const Line& l = lines_[static_cast<std::size_t>(j)];
+    if (!(l.a.dot(z) - l.b <= tolerance)) return false;
+  }
+  return true;
+}
+
+template <class Consider>
+void PlaneRegion::line_candidates(Consider& consider) const {
+  // The origin, its projections onto the lines it violates, the lines' intersections.
+  consider(Eigen::Vector2d::Zero());
+  for (int j = 0; j < line_count_; ++j) {
+    const Line& l = lines_[static_cast<std::size_t>(j)];
+    if (l.b < 0.0) consider(l.a * (l.b / l.a.squaredNorm()));
+  }
+  for (int j = 0; j < line_count_; ++j) {
+    const Line& l1 = lines_[static_cast<std::size_t>(j)];
+    for (int m = j + 1; m < line_count_; ++m) {
+      const Line& l2 = lines_[static_cast<std::size_t>(m)];
+      const double det = l1.a[0] * l2.a[1] - l1.a[1] * l2.a[0];
+      if (!(std::abs(det) > 1e-14 * l1.a.norm() * l2.a.norm())) continue;  // parallel
+      consider(Eigen::Vector2d((l1.b * l2.a[1] - l2.b * l1.a[1]) / det,
+                               (l2.b * l1.a[0] - l1.b * l2.a[0]) / det));
+    }
+  }
+}
+
 std::optional<Eigen::Vector2d> PlaneRegion::nearest_to_origin(double tolerance,
                                                               bool any_point) const {
+  // The lines alone first (closed form, cheap): their polygon contains the region, so an empty
+  // polygon empties the region, and the polygon's nearest point, if it is inside every ellipse
+  // too, is the region's. Only otherwise are the ellipses' candidates needed.
+  std::optional<Eigen::Vector2d> polygon;
+  double polygon_norm2 = std::numeric_limits<double>::infinity();
+  auto consider_polygon = [&](const Eigen::Vector2d& z) {
+    if (!z.allFinite()) return;
+    const double n2 = z.squaredNorm();
+    if (n2 >= polygon_norm2 || !within_lines(z, tolerance)) return;
+    polygon = z;
+    polygon_norm2 = n2;
+  };
+  line_candidates(consider_polygon);
+  if (!polygon) return std::nullopt;
+  if (contains(*polygon, tolerance)) return polygon;
+
   std::optional<Eigen::Vector2d> best;
   double best_norm2 = std::numeric_limits<double>::infinity();
   bool done = false;
@@ -146,16 +190,10 @@ std::optional<Eigen::Vector2d> PlaneRegion::nearest_to_origin(double tolerance,
     best_norm2 = n2;
     done = any_point;
   };
-
-  // 1. The origin (nothing active).
-  consider(Eigen::Vector2d::Zero());
-  if (best) return best;  // nothing is nearer
-
-  // 2. One active constraint: the projection of the origin onto it (if the origin violates it).
-  for (int j = 0; j < line_count_; ++j) {
-    const Line& l = lines_[static_cast<std::size_t>(j)];
-    if (l.b < 0.0) consider(l.a * (l.b / l.a.squaredNorm()));
-  }
+  // 1. Nothing or only lines active (the polygon's own point is outside an ellipse, but another
+  //    line candidate may be the region's optimum).
+  line_candidates(consider);
+  // 2. One active ellipse: the stationary points of |z|^2 on its boundary.
   std::array<double, 4> phis{};
   for (int k = 0; k < ellipse_count_; ++k) {
     const Ellipse& e = ellipses_[static_cast<std::size_t>(k)];
@@ -170,17 +208,7 @@ std::optional<Eigen::Vector2d> PlaneRegion::nearest_to_origin(double tolerance,
     }
   }
 
-  // 3. Two active constraints: where their boundaries meet.
-  for (int j = 0; j < line_count_; ++j) {
-    const Line& l1 = lines_[static_cast<std::size_t>(j)];
-    for (int m = j + 1; m < line_count_; ++m) {
-      const Line& l2 = lines_[static_cast<std::size_t>(m)];
-      const double det = l1.a[0] * l2.a[1] - l1.a[1] * l2.a[0];
-      if (!(std::abs(det) > 1e-14 * l1.a.norm() * l2.a.norm())) continue;  // parallel
-      consider(Eigen::Vector2d((l1.b * l2.a[1] - l2.b * l1.a[1]) / det,
-                               (l2.b * l1.a[0] - l1.b * l2.a[0]) / det));
-    }
-  }
+  // 3. An ellipse meeting a line, and two ellipses meeting.
   std::array<Eigen::Vector2d, 2> points;
   for (int k = 0; k < ellipse_count_; ++k) {
     const Ellipse& e = ellipses_[static_cast<std::size_t>(k)];

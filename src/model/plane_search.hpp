@@ -42,6 +42,11 @@ class PlaneRegion {
   std::optional<Eigen::Vector2d> nearest_to_origin(double tolerance, bool any_point = false) const;
 
  private:
+  bool within_lines(const Eigen::Vector2d& z, double tolerance) const;
+  // Calls consider(z) for the candidates of the lines alone.
+  template <class Consider>
+  void line_candidates(Consider& consider) const;
+
   struct Line {
     Eigen::Vector2d a{0, 0};
     double b = 0.0;

@@ -247,6 +247,11 @@ AllocationVector WrenchAllocator::fallback(const WrenchVector& w) const {
   return AllocationVector::Zero();  // the zero wrench: always admissible
 }
 
+bool WrenchAllocator::can_allocate(const Wrench& desired_B) const {
+  const WrenchVector w = to_vector(desired_B);
+  return w.allFinite() && solve(w, true).has_value();
+}
+
 AllocationResult WrenchAllocator::allocate(const Wrench& desired_B,
                                            const RotorVector& previous_tilts) const {
   AllocationResult result;
@@ -267,28 +272,41 @@ AllocationResult WrenchAllocator::allocate(const Wrench& desired_B,
 
   // Eq. (C3) and (C9): speeds and tilts from each rotor's force, clamped into the limits.
   const double hold_force = kHoldForceFraction * force_scale_;
+  bool reproduces_X = true;  // the command's X is X itself (no tilt held, nothing clamped)
   for (int i = 0; i < kNumRotors; ++i) {
     const double s = X[sine_index(i)], c = X[cosine_index(i)];
-    const double force = std::hypot(s, c);
+    const double force = std::sqrt(s * s + c * c);  // |X| < 1e101 (w is capped): no overflow
     const double previous = std::isfinite(previous_tilts[i]) ? previous_tilts[i] : 0.0;
     double tilt = previous;
     double speed = 0.0;
     if (rotors_[i].healthy) {
-      if (force > hold_force) tilt = std::atan2(s, c);
+      if (force > hold_force) {
+        tilt = std::atan2(s, c);
+      } else {
+        reproduces_X = false;
+      }
       speed = std::sqrt(force / vehicle_.thrust_coefficient);
       if (speed < speed_min_) {
         // Eq. (C9): the lower speed limit is not convex in X; it is met by raising the speed.
         if (speed < speed_min_ * (1.0 - 1e-12)) result.saturated = true;
         speed = speed_min_;
+        reproduces_X = false;
       }
-      speed = std::min(speed, speed_max_);
+      if (speed > speed_max_) {
+        speed = speed_max_;
+        reproduces_X = false;
+      }
     }
-    result.command.tilts[i] = std::clamp(tilt, tilt_min_, tilt_max_);
+    const double clamped = std::clamp(tilt, tilt_min_, tilt_max_);
+    if (clamped != tilt) reproduces_X = false;
+    result.command.tilts[i] = clamped;
     result.command.rotor_speeds[i] = speed;
   }
-  const AllocationVector applied =
-      allocation_vector(vehicle_, result.command.rotor_speeds, result.command.tilts);
-  result.achieved_B = to_wrench(A_ * applied);
+  // The wrench of the command: A X when the command is X's own (to rounding), else recomputed.
+  result.achieved_B =
+      to_wrench(A_ * (reproduces_X ? X
+                                   : allocation_vector(vehicle_, result.command.rotor_speeds,
+                                                       result.command.tilts)));
   return result;
 }
 

@@ -22,7 +22,7 @@ std::vector<double> envelope_axis(const EnvelopeGrid& grid) {
 }
 
 std::vector<EnvelopePoint> compute_envelope(const Vehicle& vehicle, const EnvelopeGrid& grid,
-                                            const TrimLimits& limits) {
+                                            const TrimLimits& limits, TiltCoupling coupling) {
   const std::vector<double> axis = envelope_axis(grid);
   std::vector<EnvelopePoint> points;
   points.reserve(axis.size() * axis.size());
@@ -30,7 +30,7 @@ std::vector<EnvelopePoint> compute_envelope(const Vehicle& vehicle, const Envelo
     for (const double pitch_deg : axis) {
       const EulerAngles attitude{deg_to_rad(roll_deg), deg_to_rad(pitch_deg), 0.0};
       points.push_back(
-          {roll_deg, pitch_deg, solve_trim(vehicle, attitude, limits, kEnvelopeSearch)});
+          {roll_deg, pitch_deg, solve_trim(vehicle, attitude, limits, kEnvelopeSearch, coupling)});
     }
   }
   return points;

@@ -67,6 +67,10 @@ class WrenchAllocator {
   // speeds, the previous tilts and saturated = true.
   AllocationResult allocate(const Wrench& desired_B, const RotorVector& previous_tilts) const;
 
+  // True when an admissible X gives `desired_B` exactly (allocate() would not saturate, up to the
+  // lower speed limit): a feasibility test, cheaper than allocate() when the answer is no.
+  bool can_allocate(const Wrench& desired_B) const;
+
   const EffectivenessMatrix& effectiveness() const { return A_; }
   // Dimension of the plane of solutions of A X = w over the healthy rotors' X (2 with four
   // rotors that produce force, 0 with one lost).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tiltsim/model/vehicle.hpp"
+#include "tiltsim/trim/independent_trim.hpp"
 #include "tiltsim/trim/trim.hpp"
 
 namespace tiltsim {
@@ -26,7 +27,9 @@ struct EnvelopePoint {
 };
 
 // Every (roll, pitch) of the grid, roll in the outer loop; yaw 0 (the trim does not depend on it).
+// `coupling`: paired tilts (trim.hpp) or four independent tilts (independent_trim.hpp).
 std::vector<EnvelopePoint> compute_envelope(const Vehicle& vehicle, const EnvelopeGrid& grid,
-                                            const TrimLimits& limits = {});
+                                            const TrimLimits& limits = {},
+                                            TiltCoupling coupling = TiltCoupling::kPaired);
 
 }  // namespace tiltsim
