@@ -13,6 +13,7 @@ add_executable(tiltsim_tests
   unit/config/test_input_hash.cpp
   unit/config/test_number_syntax.cpp
   unit/config/test_overrides.cpp
+  unit/control/test_full_pose_controller.cpp
   unit/control/test_paper_controller.cpp
   unit/control/test_reference.cpp
   unit/core/test_enum_names.cpp
@@ -29,6 +30,7 @@ add_executable(tiltsim_tests
   unit/model/test_actuator_models.cpp
   unit/model/test_actuators.cpp
   unit/model/test_allocation.cpp
+  unit/model/test_wrench_allocation.cpp
   unit/model/test_ground.cpp
   unit/model/test_paper_dynamics.cpp
   unit/model/test_rigid_body.cpp
@@ -39,6 +41,7 @@ add_executable(tiltsim_tests
   unit/sim/test_metrics.cpp
   unit/sim/test_simulation.cpp
   unit/sim/test_step_warnings.cpp
+  unit/trim/test_independent_trim.cpp
   unit/trim/test_trim.cpp
 )
 # Unit tests see the private headers (src/) and the shared fixtures (support/).
@@ -92,6 +95,9 @@ foreach(scenario hover roll_hover paper_pitch18 open_loop_climb)
 endforeach()
 add_test(NAME cli_trim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/trim_test.sh $<TARGET_FILE:tiltsim>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_independent_tilts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/independent_tilts_test.sh $<TARGET_FILE:tiltsim>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Verification suite (tests/verification): cases with independent references, asserted by
 # tiltsim_verification and printed by verification_report (docs/model.md).
@@ -108,6 +114,7 @@ add_executable(tiltsim_verification
   verification/test_convergence.cpp
   verification/test_actuator_response.cpp
   verification/test_every_model.cpp
+  verification/test_full_pose.cpp
 )
 target_link_libraries(tiltsim_verification PRIVATE tiltsim_verification_cases Catch2::Catch2 tiltsim_options)
 target_compile_definitions(tiltsim_verification PRIVATE TILTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
