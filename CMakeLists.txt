@@ -44,6 +44,7 @@ endif()
 add_library(tiltsim_core STATIC
   # core/
   src/core/frames.cpp
+  src/core/random.cpp
   # model/
   src/model/actuators.cpp
   src/model/allocation.cpp

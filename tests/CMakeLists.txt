@@ -15,6 +15,7 @@ add_executable(tiltsim_tests
   unit/control/test_reference.cpp
   unit/core/test_enum_names.cpp
   unit/core/test_frames.cpp
+  unit/core/test_random.cpp
   unit/io/test_csv_diff.cpp
   unit/io/test_csv_writer.cpp
   unit/io/test_document_writer.cpp

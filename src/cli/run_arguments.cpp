@@ -17,6 +17,7 @@ void add_run_options(CLI::App& app, RunArguments& args) {
   args.integrator_option =
       app.add_option("--integrator", args.integrator, "Same as --set sim.integrator=euler|rk4");
   args.dt_option = app.add_option("--dt", args.dt, "Same as --set sim.dt=S [s]");
+  args.seed_option = app.add_option("--seed", args.seed, "Same as --set seed=N");
   app.add_option("--summary", run.summary_path,
                  "Write the run's summary record (format from the extension: .yaml, .json, .csv)");
   app.add_option("--dump-config", run.dump_config_path,
@@ -34,6 +35,9 @@ RunOptions finish_run_options(const RunArguments& args) {
   }
   if (args.integrator_option != nullptr && *args.integrator_option) {
     run.overrides.push_back({"--integrator " + args.integrator, "sim.integrator", args.integrator});
+  }
+  if (args.seed_option != nullptr && *args.seed_option) {
+    run.overrides.push_back({"--seed " + args.seed, "seed", args.seed});
   }
   return run;
 }

@@ -15,14 +15,16 @@ struct RunArguments {
   std::vector<std::string> sets;  // --set KEY=VALUE, as given
   std::string dt;                 // --dt S
   std::string integrator;         // --integrator NAME
+  std::string seed;               // --seed N
   CLI::Option* dt_option = nullptr;
   CLI::Option* integrator_option = nullptr;
+  CLI::Option* seed_option = nullptr;
 };
 
 // Adds the positional scenario and the options of `run` to `app`, bound to `args`.
 void add_run_options(CLI::App& app, RunArguments& args);
 
-// The RunOptions with the overrides: the --set values, then --dt and --integrator. Throws
+// The RunOptions with the overrides: the --set values, then --dt, --integrator and --seed. Throws
 // InputError for a malformed --set.
 RunOptions finish_run_options(const RunArguments& args);
 

@@ -216,6 +216,10 @@ inline constexpr Variant kScenarioVariants[] = {
 inline constexpr KeySpec kScenarioKeys[] = {
     section_key("vehicle", ValueKind::kFileOrMap, kRequired, "The vehicle.", kVehicleSection),
     section_key("sim", ValueKind::kMap, kRequired, "Time grid, integrator and model.", kSimSection),
+    whole_number_key("seed", kOptional,
+                     "Seed of every random stream of the run (default 0); the same seed gives "
+                     "the same numbers on every build (core/random.hpp).",
+                     at_least(0)),
     section_key("output", ValueKind::kMap, kOptional, "What the CSV holds.", kOutputSection),
     section_key("initial", ValueKind::kMap, kOptional, "The initial state.", kInitialSection),
     section_key("open_loop", ValueKind::kMapList, kOptional,

@@ -224,6 +224,7 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
   s.name = std::filesystem::path(root.file).stem().string();
   s.vehicle = read_vehicle(section(doc, m, "vehicle"));
   s.sim = read_sim(m.take("sim"));
+  if (m.has("seed")) s.seed = static_cast<std::uint64_t>(m.whole_number("seed"));
   if (m.has("output")) s.output = read_output(m.take("output"));
   if (m.has("initial")) {
     const YamlValue initial = m.take("initial");

@@ -11,6 +11,7 @@ set(TILTSIM_BAD_INPUT_CASES
   cli_output_is_directory
   cli_output_missing_directory
   cli_output_no_permission
+  cli_seed_override_negative
   closed_and_open_loop
   correction_limit_zero
   deep_nesting_flow
@@ -71,6 +72,7 @@ set(TILTSIM_BAD_INPUT_CASES
   open_loop_not_increasing
   overflow_number
   pitch_reference_90
+  seed_not_whole
   tilt_90
   type_empty_waypoints
   type_every_fraction

@@ -140,6 +140,12 @@ expect_exit "--dt 0.002 exits 0" 0 "$TILTSIM" run scenarios/hover.yaml -o "$WORK
 check "--dt 0.002 gives 251 rows" line_count_is 252 "$WORK/dt.csv"
 check "--dt 0.002: the second row is at t = 0.02" [ "$(sed -n 3p "$WORK/dt.csv" | cut -d, -f1)" = "0.02" ]
 
+expect_exit "--seed 7 exits 0" 0 "$TILTSIM" run scenarios/hover.yaml -o "$WORK/seed_opt.csv" --seed 7 --dump-config "$WORK/seed_opt.yaml"
+expect_exit "--set seed=7 exits 0" 0 "$TILTSIM" run scenarios/hover.yaml -o "$WORK/seed_set.csv" --set seed=7 --dump-config "$WORK/seed_set.yaml"
+check "--seed 7 dumps seed: 7" grep -qx "seed: 7" "$WORK/seed_opt.yaml"
+check "--seed 7 and --set seed=7 give the same configuration" cmp -s <(grep -v "^#" "$WORK/seed_opt.yaml") <(grep -v "^#" "$WORK/seed_set.yaml")
+check "--seed 7 and --set seed=7 give the same CSV" cmp -s "$WORK/seed_opt.csv" "$WORK/seed_set.csv"
+
 expect_exit "--dt 0.0007 (duration not a whole number of steps) exits 2" 2 "$TILTSIM" run scenarios/hover.yaml -o "$WORK/dt_bad.csv" --dt 0.0007
 expect_stderr "--dt 0.0007 names the option" "--dt"
 expect_no_file "--dt 0.0007 writes no output" "$WORK/dt_bad.csv"

@@ -3,6 +3,7 @@
 // computed from other fields, so a program may change any field before simulate().
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <variant>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "tiltsim/control/gains.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/random.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
@@ -53,6 +55,7 @@ struct Scenario {
   std::string name;  // the scenario file's stem; names the default output file
   Vehicle vehicle;
   SimSettings sim;
+  std::uint64_t seed = kDefaultSeed;  // every random stream derives from it (core/random.hpp)
   OutputSettings output;
   State initial;
   std::variant<ClosedLoop, OpenLoop> control;
