@@ -51,8 +51,10 @@ add_library(tiltsim_core STATIC
   src/model/ground.cpp
   src/model/paper_dynamics.cpp
   src/model/rigid_body.cpp
+  src/model/rotor_drag.cpp
   src/model/rotor_gyro.cpp
   src/model/vehicle_model.cpp
+  src/model/wind.cpp
   # control/
   src/control/feedforward_memo.cpp
   src/control/operating_point.cpp

@@ -29,6 +29,7 @@ add_executable(tiltsim_tests
   unit/model/test_paper_dynamics.cpp
   unit/model/test_rigid_body.cpp
   unit/model/test_rotor_gyro.cpp
+  unit/model/test_wind.cpp
   unit/sim/test_divergence.cpp
   unit/sim/test_fast_paths.cpp
   unit/sim/test_integrators.cpp
@@ -100,6 +101,7 @@ add_executable(tiltsim_verification
   verification/test_convergence.cpp
   verification/test_actuator_response.cpp
   verification/test_every_model.cpp
+  verification/test_wind.cpp
 )
 target_link_libraries(tiltsim_verification PRIVATE tiltsim_verification_cases Catch2::Catch2 tiltsim_options)
 target_compile_definitions(tiltsim_verification PRIVATE TILTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

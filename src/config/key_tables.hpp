@@ -9,6 +9,7 @@
 #include "tiltsim/core/frames.hpp"
 #include "tiltsim/model/allocation.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/model/wind.hpp"
 #include "tiltsim/sim/integrators.hpp"
 
 namespace tiltsim::config {
@@ -16,6 +17,7 @@ namespace tiltsim::config {
 inline constexpr auto kIntegratorNameList = names_of(kIntegratorNames);
 inline constexpr auto kDynamicsModelNameList = names_of(kDynamicsModelNames);
 inline constexpr auto kHoverModeNameList = names_of(kHoverModeNames);
+inline constexpr auto kTurbulenceModelNameList = names_of(kTurbulenceModelNames);
 
 // Tilts and hover attitudes are given in degrees inside (-90, 90): at +-90 deg the thrust is
 // horizontal, and the Theorem 1-2 hover exists only inside (allocation.hpp, frames.hpp).
@@ -57,6 +59,10 @@ inline constexpr KeySpec kVehicleKeys[] = {
                "First-order lag, tilt command to tilt; 0 or left out: ideal.", at_least(0)),
     number_key("rotor_inertia", kOptional, "kg m^2",
                "Inertia Jr of each rotor about its spin axis; 0 or left out: no gyroscopic terms.",
+               at_least(0)),
+    number_key("rotor_drag_coefficient", kOptional, "N/((m/s)(rad/s))",
+               "Rotor drag (H-force) k_h: -k_h w_i times rotor i's in-plane airspeed "
+               "(docs/model.md Eq. (W13)); 0 or left out: none.",
                at_least(0)),
 };
 inline constexpr Section kVehicleSection = {
@@ -202,6 +208,74 @@ inline constexpr KeySpec kOpenLoopKeys[] = {
 inline constexpr Section kOpenLoopSection = {
     "open_loop[]", "An open-loop command entry.", span_of(kOpenLoopKeys), {}};
 
+// ---- environment (wind.hpp) -----------------------------------------------------------------
+
+inline constexpr KeySpec kGustKeys[] = {
+    number_key("t", kRequired, "s", "Start t0 of the gust.", at_least(0)),
+    number_key("duration", kRequired, "s",
+               "Duration d of the whole 1 - cos gust (peak at t0 + d/2).", above(0)),
+    vector_key("amplitude", kRequired, "m/s", "Peak gust velocity A (world frame).", 3),
+};
+inline constexpr Section kGustSection = {
+    "environment.wind.gusts[]",
+    "A 1 - cos gust, v = A/2 (1 - cos(2 pi (t - t0)/d)) for t0 <= t <= t0 + d (docs/model.md "
+    "Eq. (W3), after MIL-F-8785C 3.7.4).",
+    span_of(kGustKeys),
+    {}};
+
+inline constexpr std::string_view kTurbulenceGivenKeys[] = {"sigma", "length_scale"};
+inline constexpr std::string_view kTurbulenceLowAltitudeKeys[] = {"w20"};
+inline constexpr std::string_view kTurbulenceLowAltitudeOnly[] = {"w20", "altitude"};
+inline constexpr Variant kTurbulenceVariants[] = {
+    {"Intensities and scale lengths given.", span_of(kTurbulenceGivenKeys),
+     span_of(kTurbulenceLowAltitudeOnly)},
+    {"MIL-F-8785C low altitude from w20 (and altitude).", span_of(kTurbulenceLowAltitudeKeys),
+     span_of(kTurbulenceGivenKeys)},
+};
+inline constexpr KeySpec kTurbulenceKeys[] = {
+    name_key("model", kRequired, "Turbulence model: dryden (MIL-F-8785C, docs/model.md Eq. (W4)).",
+             span_of(kTurbulenceModelNameList), "turbulence model"),
+    vector_key("sigma", kOptional, "m/s", "Intensities sigma_u, sigma_v, sigma_w.", 3, at_least(0),
+               "given together with length_scale, not with w20"),
+    vector_key("length_scale", kOptional, "m", "Scale lengths L_u, L_v, L_w.", 3, above(0),
+               "given together with sigma, not with w20"),
+    number_key("w20", kOptional, "m/s",
+               "Wind speed at 20 ft (6.1 m): MIL-F-8785C low-altitude sigma and L (light 15 kt = "
+               "7.7 m/s, moderate 30 kt = 15.4 m/s, severe 45 kt = 23.2 m/s).",
+               at_least(0), "not with sigma and length_scale"),
+    number_key("altitude", kOptional, "m",
+               "Altitude h of the low-altitude formulas, clamped into [10, 1000] ft = [3.048, "
+               "304.8] m (default 3.048).",
+               at_least(0), "only with w20"),
+    number_key("airspeed", kOptional, "m/s",
+               "Speed V of the frozen-turbulence hypothesis (default: the mean wind speed, at "
+               "least 1 m/s).",
+               above(0)),
+};
+inline constexpr Section kTurbulenceSection = {
+    "environment.wind.turbulence",
+    "Dryden turbulence (docs/model.md, \"Wind and turbulence\"): u, v, w along the horizontal "
+    "mean wind, its horizontal normal and up.",
+    span_of(kTurbulenceKeys), span_of(kTurbulenceVariants)};
+
+inline constexpr KeySpec kWindKeys[] = {
+    vector_key("mean", kOptional, "m/s", "Mean wind (world frame, default 0).", 3),
+    section_key("gusts", ValueKind::kMapList, kOptional, "Discrete 1 - cos gusts.", kGustSection),
+    section_key("turbulence", ValueKind::kMap, kOptional, "Dryden turbulence.", kTurbulenceSection),
+};
+inline constexpr Section kWindSection = {
+    "environment.wind",
+    "The wind: mean + gusts + turbulence; the drag acts on the velocity relative to it "
+    "(docs/model.md Eq. (W1)-(W2)).",
+    span_of(kWindKeys),
+    {}};
+
+inline constexpr KeySpec kEnvironmentKeys[] = {
+    section_key("wind", ValueKind::kMap, kOptional, "The wind.", kWindSection),
+};
+inline constexpr Section kEnvironmentSection = {
+    "environment", "The air the vehicle flies in.", span_of(kEnvironmentKeys), {}};
+
 // ---- scenario (the top level) ---------------------------------------------------------------
 
 inline constexpr std::string_view kClosedLoopKeys[] = {"gains", "reference"};
@@ -231,6 +305,8 @@ inline constexpr KeySpec kScenarioKeys[] = {
                 kReferenceSection),
     section_key("controller", ValueKind::kMap, kOptional, "Closed loop: controller options.",
                 kControllerSection),
+    section_key("environment", ValueKind::kMap, kOptional, "Wind and turbulence.",
+                kEnvironmentSection),
 };
 inline constexpr Section kScenarioSection = {
     "scenario",

@@ -57,6 +57,8 @@ Vehicle read_vehicle(const YamlValue& value) {
   v.torque_coefficient = m.number("torque_coefficient");
   if (m.has("linear_drag")) v.linear_drag = m.vector3("linear_drag");
   if (m.has("angular_drag")) v.angular_drag = m.vector3("angular_drag");
+  if (m.has("rotor_drag_coefficient"))
+    v.rotor_drag_coefficient = m.number("rotor_drag_coefficient");
   read_actuator_keys(m, v.actuators);
   m.finish();
   return v;
@@ -199,6 +201,66 @@ void check_trim_schedule(const Vehicle& vehicle, const Reference& reference,
   }
 }
 
+// environment.wind.turbulence: sigma and length_scale given, or MIL-F-8785C from w20 (the
+// section's two forms, key_tables.hpp); airspeed defaults to the mean wind speed (wind.hpp).
+DrydenSettings read_turbulence(const YamlValue& value, const Eigen::Vector3d& mean_W) {
+  SectionReader m(value, config::kTurbulenceSection);
+  m.enumerator("model", kTurbulenceModelNames);  // dryden, the one model
+  const bool given = m.has("sigma") || m.has("length_scale");
+  DrydenSettings d;
+  if (given) {
+    for (const char* key : {"w20", "altitude"}) {
+      if (m.has(key)) m.take(key).fail("not allowed together with sigma and length_scale");
+    }
+    for (const char* key : {"sigma", "length_scale"}) {
+      if (!m.has(key))
+        value.fail(
+            fmt::format("missing required key: '{}' (sigma and length_scale go together)", key));
+    }
+    d.sigma = m.vector3("sigma");
+    d.length_scale = m.vector3("length_scale");
+  } else {
+    if (!m.has("w20")) {
+      value.fail("missing required key: 'sigma' and 'length_scale', or 'w20' (MIL-F-8785C)");
+    }
+    const double w20 = m.number("w20");
+    const double altitude = m.has("altitude") ? m.number("altitude") : kLowAltitudeMin;
+    d = mil_f_8785c_low_altitude(w20, altitude);
+  }
+  d.airspeed = m.has("airspeed") ? m.number("airspeed") : default_turbulence_airspeed(mean_W);
+  m.finish();
+  return d;
+}
+
+WindSettings read_wind(const YamlValue& value) {
+  SectionReader m(value, config::kWindSection);
+  WindSettings w;
+  w.enabled = true;
+  if (m.has("mean")) w.mean = m.vector3("mean");
+  if (m.has("gusts")) {
+    for (const YamlValue& item : m.maps("gusts")) {
+      SectionReader g(item, config::kGustSection);
+      Gust gust;
+      gust.t = g.number("t");
+      gust.duration = g.number("duration");
+      gust.amplitude = g.vector3("amplitude");
+      g.finish();
+      w.gusts.push_back(gust);
+    }
+  }
+  if (m.has("turbulence")) w.turbulence = read_turbulence(m.take("turbulence"), w.mean);
+  m.finish();
+  return w;
+}
+
+WindSettings read_environment(const YamlValue& value) {
+  SectionReader m(value, config::kEnvironmentSection);
+  WindSettings w;
+  if (m.has("wind")) w = read_wind(m.take("wind"));
+  m.finish();
+  return w;
+}
+
 OpenLoop read_open_loop(const YamlValue& value) {
   OpenLoop open_loop;
   for (const YamlValue& item : value.as_sequence()) {
@@ -236,6 +298,8 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
     (m.has("initial") ? m.take("initial") : root)
         .fail(fmt::format("the initial state is outside sim.abort: {}", describe(*failure)));
   }
+
+  if (m.has("environment")) s.wind = read_environment(m.take("environment"));
 
   const bool has_open_loop = m.has("open_loop");
   for (const std::string_view closed_key : config::kClosedLoopOnly) {

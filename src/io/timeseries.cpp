@@ -7,9 +7,10 @@ namespace {
 constexpr std::size_t kStateColumns = 21;
 constexpr std::size_t kReferenceColumns = 6;
 constexpr std::size_t kCommandColumns = 8;
+constexpr std::size_t kWindColumns = 3;
 }  // namespace
 
-std::vector<std::string> timeseries_columns(bool closed_loop, bool commands) {
+std::vector<std::string> timeseries_columns(bool closed_loop, bool commands, bool wind) {
   std::vector<std::string> columns = {
       "t", "x", "y",  "z",  "vx", "vy", "vz",        "roll_deg",  "pitch_deg", "yaw_deg",  "p",
       "q", "r", "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
@@ -23,19 +24,22 @@ std::vector<std::string> timeseries_columns(bool closed_loop, bool commands) {
                           "tilt3_cmd_deg", "tilt4_cmd_deg"})
       columns.emplace_back(c);
   }
+  if (wind) {
+    for (const char* c : {"wind_x", "wind_y", "wind_z"}) columns.emplace_back(c);
+  }
   return columns;
 }
 
-TimeseriesSink::TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands)
-    : writer_(writer), closed_loop_(closed_loop), commands_(commands) {
-  writer_.header(timeseries_columns(closed_loop_, commands_));
+TimeseriesSink::TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands, bool wind)
+    : writer_(writer), closed_loop_(closed_loop), commands_(commands), wind_(wind) {
+  writer_.header(timeseries_columns(closed_loop_, commands_, wind_));
 }
 
 void TimeseriesSink::write(const Sample& sample) {
   const State& s = *sample.state;
   const ActuatorValues& u = *sample.applied;
   const EulerAngles e = euler_from_quaternion(s.q_WB);
-  std::array<double, kStateColumns + kReferenceColumns + kCommandColumns> v = {
+  std::array<double, kStateColumns + kReferenceColumns + kCommandColumns + kWindColumns> v = {
       sample.t,
       s.p_WB.x(),
       s.p_WB.y(),
@@ -70,6 +74,9 @@ void TimeseriesSink::write(const Sample& sample) {
   if (commands_ && sample.command != nullptr) {
     for (int i = 0; i < kNumRotors; ++i) v[count++] = sample.command->rotor_speeds[i];
     for (int i = 0; i < kNumRotors; ++i) v[count++] = rad_to_deg(sample.command->tilts[i]);
+  }
+  if (wind_ && sample.wind_W != nullptr) {
+    for (int i = 0; i < 3; ++i) v[count++] = (*sample.wind_W)[i];
   }
   writer_.row(v.data(), count);
 }

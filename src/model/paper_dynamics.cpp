@@ -64,8 +64,15 @@ Eigen::Vector3d body_rate_derivative(const EulerAngles& e, const Eigen::Vector3d
   return euler_rates_to_body_rates(e) * eta_ddot + E_dot_eta_dot;
 }
 
-StateDot paper_derivative(const Vehicle& vehicle, const State& state, const ActuatorValues& applied,
-                          const Eigen::Vector3d& tau_extra_B) {
+namespace {
+
+// The derivative with the drag on `v_drag_W` (v_WB in still air, v_WB - v_wind_W in wind) and,
+// when not null, the extra force `f_extra_W` in W.
+inline StateDot paper_derivative_with(const Vehicle& vehicle, const State& state,
+                                      const ActuatorValues& applied,
+                                      const Eigen::Vector3d& tau_extra_B,
+                                      const Eigen::Vector3d& v_drag_W,
+                                      const Eigen::Vector3d* f_extra_W) {
   const EulerAngles attitude = euler_from_quaternion(state.q_WB);
   if (std::abs(std::cos(attitude.pitch)) < kPaperModelMinCosPitch) {
     // Outside the Euler-angle chart of Eq. (9): the model is undefined there, and says so.
@@ -81,9 +88,10 @@ StateDot paper_derivative(const Vehicle& vehicle, const State& state, const Actu
   StateDot d;
   d.p_dot = state.v_WB;
   // Eq. (8) as Eq. (F1), with the drag and gravity of Eq. (2).
-  const Eigen::Vector3d f_W = paper_rotor_force_W(attitude, thrusts, applied.tilts) -
-                              vehicle.linear_drag.cwiseProduct(state.v_WB) -
-                              Eigen::Vector3d(0.0, 0.0, vehicle.mass * vehicle.gravity);
+  Eigen::Vector3d f_W = paper_rotor_force_W(attitude, thrusts, applied.tilts) -
+                        vehicle.linear_drag.cwiseProduct(v_drag_W) -
+                        Eigen::Vector3d(0.0, 0.0, vehicle.mass * vehicle.gravity);
+  if (f_extra_W != nullptr) f_W += *f_extra_W;
   d.v_dot = f_W / vehicle.mass;
   // The attitude moves with eta_dot; as a quaternion that is q_dot = 1/2 q (x) (0, E eta_dot).
   const Eigen::Quaterniond w_quat(0.0, w.x(), w.y(), w.z());
@@ -96,6 +104,21 @@ StateDot paper_derivative(const Vehicle& vehicle, const State& state, const Actu
   const Eigen::Vector3d eta_ddot = tau.cwiseQuotient(vehicle.inertia);
   d.w_dot = body_rate_derivative(attitude, eta_dot, eta_ddot);  // Eq. (F5)
   return d;
+}
+
+}  // namespace
+
+StateDot paper_derivative(const Vehicle& vehicle, const State& state, const ActuatorValues& applied,
+                          const Eigen::Vector3d& tau_extra_B) {
+  return paper_derivative_with(vehicle, state, applied, tau_extra_B, state.v_WB, nullptr);
+}
+
+StateDot paper_derivative_in_wind(const Vehicle& vehicle, const State& state,
+                                  const ActuatorValues& applied, const Eigen::Vector3d& tau_extra_B,
+                                  const Eigen::Vector3d& f_extra_W,
+                                  const Eigen::Vector3d& v_wind_W) {
+  return paper_derivative_with(vehicle, state, applied, tau_extra_B, state.v_WB - v_wind_W,
+                               &f_extra_W);
 }
 
 }  // namespace tiltsim

@@ -10,14 +10,19 @@ StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state,
                                rotor_wrench_B(vehicle, applied.rotor_speeds, applied.tilts));
 }
 
-StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state, const Wrench& rotors) {
+namespace {
+
+// The derivative with the linear drag on `v_drag_W`: v_WB in still air, v_WB - v_wind_W in wind.
+inline StateDot derivative_with_drag_on(const Vehicle& vehicle, const State& state,
+                                        const Wrench& rotors, const Eigen::Vector3d& v_drag_W) {
   const Eigen::Matrix3d R_WB = state.q_WB.toRotationMatrix();
   const Eigen::Vector3d& w = state.w_WB_B;
 
   StateDot d;
   d.p_dot = state.v_WB;
-  // Eq. (M8): Newton in W; drag -diag(C) v_W as in Eq. (2).
-  const Eigen::Vector3d f_W = R_WB * rotors.f_B - vehicle.linear_drag.cwiseProduct(state.v_WB) -
+  // Eq. (M8): Newton in W; drag -diag(C) v_W as in Eq. (2), on the air-relative velocity in wind
+  // (Eq. (W2)).
+  const Eigen::Vector3d f_W = R_WB * rotors.f_B - vehicle.linear_drag.cwiseProduct(v_drag_W) -
                               Eigen::Vector3d(0.0, 0.0, vehicle.mass * vehicle.gravity);
   d.v_dot = f_W / vehicle.mass;
   // Eq. (M9): q_dot = 1/2 q (x) (0, w).
@@ -29,6 +34,17 @@ StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state, const
       rotors.tau_B - vehicle.angular_drag.cwiseProduct(w) - w.cross(J.cwiseProduct(w));
   d.w_dot = tau_B.cwiseQuotient(J);
   return d;
+}
+
+}  // namespace
+
+StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state, const Wrench& rotors) {
+  return derivative_with_drag_on(vehicle, state, rotors, state.v_WB);
+}
+
+StateDot rigid_body_derivative_in_wind(const Vehicle& vehicle, const State& state,
+                                       const Wrench& rotors, const Eigen::Vector3d& v_wind_W) {
+  return derivative_with_drag_on(vehicle, state, rotors, state.v_WB - v_wind_W);
 }
 
 }  // namespace tiltsim

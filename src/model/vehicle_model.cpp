@@ -5,6 +5,7 @@
 #include "tiltsim/model/ground.hpp"
 #include "tiltsim/model/paper_dynamics.hpp"
 #include "tiltsim/model/rigid_body.hpp"
+#include "tiltsim/model/rotor_drag.hpp"
 #include "tiltsim/model/rotor_gyro.hpp"
 
 namespace tiltsim {
@@ -51,16 +52,82 @@ bool rotor_wrench_held_over_step(const Vehicle& vehicle) {
 
 // The stages of StepDerivative, one per model (each a direct call of its derivative).
 StateDot rigid_body_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
-                          const Wrench& /*held*/) {
+                          const Wrench& /*held*/, const Eigen::Vector3d& /*v_wind_W*/) {
   return rigid_body_vehicle_derivative(vehicle, state, drive);
 }
 StateDot paper_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
-                     const Wrench& /*held*/) {
+                     const Wrench& /*held*/, const Eigen::Vector3d& /*v_wind_W*/) {
   return paper_vehicle_derivative(vehicle, state, drive);
 }
 StateDot held_wrench_stage(const Vehicle& vehicle, const State& state,
-                           const ActuatorDrive& /*drive*/, const Wrench& held) {
+                           const ActuatorDrive& /*drive*/, const Wrench& held,
+                           const Eigen::Vector3d& /*v_wind_W*/) {
   return rigid_body_derivative(vehicle, state, held);
+}
+
+// ---- in wind or with rotor drag (docs/model.md, "Wind and turbulence") --------------------
+
+// The rotors' H-force wrench in B (rotor_drag.hpp); zero without rotor drag.
+Wrench rotor_drag(const Vehicle& vehicle, const State& state, const Eigen::Vector3d& v_wind_W) {
+  if (!(vehicle.rotor_drag_coefficient > 0.0)) return Wrench{};
+  const Eigen::Vector3d v_air_B = state.q_WB.conjugate() * (state.v_WB - v_wind_W);
+  return rotor_drag_wrench_B(vehicle, state.actuators, v_air_B, state.w_WB_B);
+}
+
+void add(Wrench& to, const Wrench& w) {
+  to.f_B += w.f_B;
+  to.tau_B += w.tau_B;
+}
+
+StateDot rigid_body_air_stage(const Vehicle& vehicle, const State& state,
+                              const ActuatorDrive& drive, const Wrench& /*held*/,
+                              const Eigen::Vector3d& v_wind_W) {
+  const ActuatorValues& actual = state.actuators;
+  const ActuatorRates rates = actuator_rates(vehicle.actuators, actual, drive);
+  Wrench wrench = rotor_wrench_B(vehicle, actual.rotor_speeds, actual.tilts);
+  if (vehicle.actuators.rotor_inertia > 0.0) {
+    wrench.tau_B +=
+        rotor_gyroscopic_torque_B(vehicle.actuators.rotor_inertia, actual, rates, state.w_WB_B);
+  }
+  add(wrench, rotor_drag(vehicle, state, v_wind_W));
+  StateDot d = rigid_body_derivative_in_wind(vehicle, state, wrench, v_wind_W);
+  d.rotor_speeds_dot = rates.rotor_accelerations;
+  d.tilts_dot = rates.tilt_rates;
+  return d;
+}
+
+StateDot paper_air_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
+                         const Wrench& /*held*/, const Eigen::Vector3d& v_wind_W) {
+  const ActuatorValues& actual = state.actuators;
+  const ActuatorRates rates = actuator_rates(vehicle.actuators, actual, drive);
+  Eigen::Vector3d tau_extra = Eigen::Vector3d::Zero();
+  if (vehicle.actuators.rotor_inertia > 0.0) {
+    tau_extra =
+        rotor_gyroscopic_torque_B(vehicle.actuators.rotor_inertia, actual, rates, state.w_WB_B);
+  }
+  const Wrench h = rotor_drag(vehicle, state, v_wind_W);
+  tau_extra += h.tau_B;
+  const Eigen::Vector3d f_extra_W = state.q_WB * h.f_B;
+  StateDot d = paper_derivative_in_wind(vehicle, state, actual, tau_extra, f_extra_W, v_wind_W);
+  d.rotor_speeds_dot = rates.rotor_accelerations;
+  d.tilts_dot = rates.tilt_rates;
+  return d;
+}
+
+StateDot held_wrench_air_stage(const Vehicle& vehicle, const State& state,
+                               const ActuatorDrive& /*drive*/, const Wrench& held,
+                               const Eigen::Vector3d& v_wind_W) {
+  Wrench wrench = held;
+  add(wrench, rotor_drag(vehicle, state, v_wind_W));
+  return rigid_body_derivative_in_wind(vehicle, state, wrench, v_wind_W);
+}
+
+using StageFn = StateDot (*)(const Vehicle&, const State&, const ActuatorDrive&, const Wrench&,
+                             const Eigen::Vector3d&);
+
+StageFn whole_stage(DynamicsModel model, bool air) {
+  if (model == DynamicsModel::kPaper) return air ? &paper_air_stage : &paper_stage;
+  return air ? &rigid_body_air_stage : &rigid_body_stage;
 }
 
 }  // namespace
@@ -75,19 +142,19 @@ VehicleDerivativeFn vehicle_derivative_for(DynamicsModel model) {
   unreachable();
 }
 
-StepDerivative::StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool ground)
+StepDerivative::StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool ground, bool wind)
     : vehicle_(vehicle),
-      whole_(vehicle_derivative_for(model)),
+      air_(wind || vehicle.rotor_drag_coefficient > 0.0),
+      whole_(whole_stage(model, air_)),
       wrench_held_(model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle)),
-      stage_(wrench_held_                     ? &held_wrench_stage
-             : model == DynamicsModel::kPaper ? &paper_stage
-                                              : &rigid_body_stage),
+      stage_(wrench_held_ ? (air_ ? &held_wrench_air_stage : &held_wrench_stage) : whole_),
       ground_(ground) {}
 
 void StepDerivative::ground_contact(const State& start, State& next) const {
   if (!ground_ || !in_ground_contact(next)) return;
   // docs/model.md, "Ground": resting or lifting, by the vertical acceleration at rest there.
-  const double a_z = whole_(vehicle_, resting_on_ground(start, next), *drive_).v_dot.z();
+  const double a_z =
+      whole_(vehicle_, resting_on_ground(start, next), *drive_, rotors_, v_wind_W_).v_dot.z();
   next = tiltsim::ground_contact(start, next, a_z);
 }
 

@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <optional>
+
 #include "sim/drivers.hpp"
 #include "tiltsim/core/error.hpp"
 #include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/model/wind.hpp"
 #include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/sim/metrics.hpp"
@@ -27,12 +31,18 @@ TimeGrid time_grid(const Scenario& scenario) {
 }
 
 // The executive: every stage of a step, in the order of simulation.hpp. `Driver` is a driver of
-// drivers.hpp, chosen once by simulate(), so the loop has no branch on the control mode.
-template <class Driver>
+// drivers.hpp, chosen once by simulate(), so the loop has no branch on the control mode; so is
+// kWind (environment.wind): the wind of a step is sampled at its start t and held over it
+// (docs/model.md, "Wind and turbulence"), and without wind the loop is the still-air one.
+template <bool kWind, class Driver>
 RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, SampleSink& sink,
               const ProgressFn& progress) {
   const ActuatorParams& actuators = scenario.vehicle.actuators;
-  StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground);
+  StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground, kWind);
+  std::optional<WindField> wind;
+  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
+  double max_wind_speed = 0.0;
+  if constexpr (kWind) wind.emplace(scenario.wind, grid.dt(), scenario.seed);
   const AbortCheck abort_check(scenario.sim.abort);
   MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(scenario.vehicle), driver.settling());
   const long every = scenario.output.every;
@@ -41,6 +51,10 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
   for (long k = 0;; ++k) {
     const double t = grid.time(k);
     const bool last = k == grid.steps();
+    if constexpr (kWind) {
+      wind_W = wind->sample(t);  // -> the wind over [t, t + dt)
+      max_wind_speed = std::max(max_wind_speed, wind_W.norm());
+    }
     // reference -> operating point -> controller (or the open-loop schedule)
     const DriverOutput out = driver.command(t, state);
     // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
@@ -50,12 +64,14 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
     if (progress && k % kProgressInterval == 0) progress(t, scenario.sim.duration);
     if (k % every == 0 || last) {
-      sink.write({t, &state, &state.actuators, out.reference, &out.command});
+      sink.write(
+          {t, &state, &state.actuators, out.reference, &out.command, kWind ? &wind_W : nullptr});
     }
     result.t_end = t;
     if (last) break;
     metrics.add_saturation(drive.saturated);
     // -> dynamics -> integrator (the drive held over [t, t + dt)) -> ground contact
+    if constexpr (kWind) dynamics.set_wind(wind_W);
     dynamics.begin_step(state, drive);
     State next = step(scenario.sim.integrator, state, grid.dt(), dynamics);
     settle_actuators(actuators, drive, next.actuators);
@@ -67,20 +83,30 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     }
     state = next;
     result.steps_completed = k + 1;
+    if constexpr (kWind) wind->advance();
   }
+  result.max_wind_speed = max_wind_speed;
   result.metrics = metrics.finish();
   if (result.failure) result.metrics.settling_time.reset();
   return result;
+}
+
+template <bool kWind>
+RunResult run_with(const Scenario& scenario, const TimeGrid& grid, SampleSink& sink,
+                   const ProgressFn& progress) {
+  if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
+    return run<kWind>(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), sink, progress);
+  }
+  return run<kWind>(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink,
+                    progress);
 }
 
 }  // namespace
 
 RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn& progress) {
   const TimeGrid grid = time_grid(scenario);
-  if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
-    return run(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), sink, progress);
-  }
-  return run(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink, progress);
+  if (scenario.wind.enabled) return run_with<true>(scenario, grid, sink, progress);
+  return run_with<false>(scenario, grid, sink, progress);
 }
 
 }  // namespace tiltsim

@@ -112,7 +112,7 @@ bool same_bits(const T& a, const T& b) {
 
 // The cache key compares these structs bitwise: a field that is not a double (or a new double that
 // the count below does not know about) must be looked at here before the count is updated.
-static_assert(sizeof(Vehicle) == 22 * sizeof(double), "Vehicle: doubles only (trim cache key)");
+static_assert(sizeof(Vehicle) == 23 * sizeof(double), "Vehicle: doubles only (trim cache key)");
 static_assert(sizeof(AttitudeKey) == 4 * sizeof(double), "AttitudeKey: doubles only");
 static_assert(sizeof(TrimLimits) == 4 * sizeof(double), "TrimLimits: doubles only");
 

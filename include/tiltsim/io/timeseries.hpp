@@ -3,7 +3,9 @@
 //   t,x,y,z,vx,vy,vz,roll_deg,pitch_deg,yaw_deg,p,q,r,w1,w2,w3,w4,tilt1_deg..tilt4_deg
 //   [,x_ref,y_ref,z_ref,roll_ref_deg,pitch_ref_deg,yaw_ref_deg]
 //   [,w1_cmd,w2_cmd,w3_cmd,w4_cmd,tilt1_cmd_deg,tilt2_cmd_deg,tilt3_cmd_deg,tilt4_cmd_deg]
+//   [,wind_x,wind_y,wind_z]
 // w1..w4 and tilt1_deg..tilt4_deg are the actual values; the _cmd columns what was asked for.
+// The wind columns (environment.wind given) are the wind over [t, t + dt), world frame, m/s.
 // SI units unless the name ends in _deg; yaw wrapped to (-180, 180].
 #pragma once
 
@@ -15,17 +17,19 @@
 
 namespace tiltsim {
 
-std::vector<std::string> timeseries_columns(bool closed_loop, bool commands = false);
+std::vector<std::string> timeseries_columns(bool closed_loop, bool commands = false,
+                                            bool wind = false);
 
 class TimeseriesSink : public SampleSink {
  public:
-  TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands = false);
+  TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands = false, bool wind = false);
   void write(const Sample& sample) override;
 
  private:
   CsvWriter& writer_;
   bool closed_loop_;
   bool commands_;
+  bool wind_;
 };
 
 }  // namespace tiltsim

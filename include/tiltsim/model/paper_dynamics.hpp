@@ -52,4 +52,11 @@ Eigen::Vector3d body_rate_derivative(const EulerAngles& attitude,
 StateDot paper_derivative(const Vehicle& vehicle, const State& state, const ActuatorValues& applied,
                           const Eigen::Vector3d& tau_extra_B);
 
+// The same in wind: the drag of Eq. (2) on the air-relative velocity v_WB - v_wind_W
+// (docs/model.md Eq. (W2)), and an extra force `f_extra_W` [N] in W (rotor drag, rotor_drag.hpp).
+StateDot paper_derivative_in_wind(const Vehicle& vehicle, const State& state,
+                                  const ActuatorValues& applied, const Eigen::Vector3d& tau_extra_B,
+                                  const Eigen::Vector3d& f_extra_W,
+                                  const Eigen::Vector3d& v_wind_W);
+
 }  // namespace tiltsim

@@ -20,4 +20,9 @@ StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state,
 // w x (J w) coupling (the rotor wrench of Eq. (M7), plus rotor gyroscopic torques).
 StateDot rigid_body_derivative(const Vehicle& vehicle, const State& state, const Wrench& wrench_B);
 
+// The same in wind: the linear drag acts on the velocity relative to the air,
+// -diag(C) (v_WB - v_wind_W), docs/model.md Eq. (W2). With v_wind_W = 0 it equals the above.
+StateDot rigid_body_derivative_in_wind(const Vehicle& vehicle, const State& state,
+                                       const Wrench& wrench_B, const Eigen::Vector3d& v_wind_W);
+
 }  // namespace tiltsim

@@ -17,6 +17,7 @@ struct Vehicle {
   double torque_coefficient = 0.0;        // [N m/(rad/s)^2] Km, M_i = Km w_i^2 (Eq. (5))
   Eigen::Vector3d linear_drag{0, 0, 0};   // [N/(m/s)] C1, C2, C3, world frame (Eq. (2))
   Eigen::Vector3d angular_drag{0, 0, 0};  // [N m/(rad/s)] C1', C2', C3', body frame (Eq. (4))
+  double rotor_drag_coefficient = 0.0;  // [N/((m/s)(rad/s))] k_h, H-force (rotor_drag.hpp); 0: off
   ActuatorParams
       actuators;  // limits, lags and rotor inertia; the defaults are the paper's ideal actuators
 };

@@ -54,9 +54,17 @@ VehicleDerivativeFn vehicle_derivative_for(DynamicsModel model);
 // wrench is computed once per step by begin_step() and each stage runs only the rigid body, the
 // same bits as the whole derivative at every stage. Otherwise each stage runs the whole
 // derivative of vehicle_derivative_for(model).
+//
+// In wind (`wind` true) or with rotor drag (Vehicle::rotor_drag_coefficient > 0) the stages are
+// the same models with the drag on the air-relative velocity, v_WB - v_wind_W (docs/model.md
+// Eq. (W2)), plus the rotors' H-force (rotor_drag.hpp); the loop sets the step's wind with
+// set_wind() before begin_step(). Without either, the still-air stages above run unchanged.
 class StepDerivative {
  public:
-  StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool ground);
+  StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool ground, bool wind = false);
+
+  // The wind over the coming step [m/s], world frame (held over the step).
+  void set_wind(const Eigen::Vector3d& v_wind_W) { v_wind_W_ = v_wind_W; }
 
   // Starts a step from `start` whose actuators follow `drive` (which must outlive the step).
   void begin_step(const State& start, const ActuatorDrive& drive) {
@@ -68,7 +76,7 @@ class StepDerivative {
 
   // The derivative at `state`, a stage of the step begun last.
   StateDot operator()(const State& state) const {
-    return stage_(vehicle_, state, *drive_, rotors_);
+    return stage_(vehicle_, state, *drive_, rotors_, v_wind_W_);
   }
 
   // With sim.ground, a step from `start` that ends in the ground (ground.hpp) gets the contact:
@@ -77,17 +85,21 @@ class StepDerivative {
   void ground_contact(const State& start, State& next) const;
 
  private:
-  // The derivative at a stage: the model's whole one, or the rigid body with `held` as the wrench.
+  // The derivative at a stage: the model's whole one, or the rigid body with `held` as the wrench;
+  // the air stages use `v_wind_W`, the still-air ones ignore it.
   using StageFn = StateDot (*)(const Vehicle& vehicle, const State& state,
-                               const ActuatorDrive& drive, const Wrench& held);
+                               const ActuatorDrive& drive, const Wrench& held,
+                               const Eigen::Vector3d& v_wind_W);
 
   const Vehicle& vehicle_;
-  VehicleDerivativeFn whole_;  // the model's whole derivative
-  bool wrench_held_;           // the rigid body with the rotors' wrench held over the step
-  StageFn stage_;              // chosen by the constructor from the model and wrench_held_
-  bool ground_;                // sim.ground
-  const ActuatorDrive* drive_ = nullptr;  // the current step's
-  Wrench rotors_;                         // the current step's, when wrench_held_
+  bool air_;          // in wind or with rotor drag: the air stages
+  StageFn whole_;     // the model's whole derivative (air or still-air)
+  bool wrench_held_;  // the rigid body with the rotors' wrench held over the step
+  StageFn stage_;     // chosen by the constructor from the model and wrench_held_
+  bool ground_;       // sim.ground
+  const ActuatorDrive* drive_ = nullptr;                // the current step's
+  Wrench rotors_;                                       // the current step's, when wrench_held_
+  Eigen::Vector3d v_wind_W_ = Eigen::Vector3d::Zero();  // [m/s] the current step's
 };
 
 }  // namespace tiltsim

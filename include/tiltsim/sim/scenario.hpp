@@ -15,6 +15,7 @@
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
+#include "tiltsim/model/wind.hpp"
 #include "tiltsim/sim/divergence.hpp"
 #include "tiltsim/sim/integrators.hpp"
 
@@ -59,6 +60,7 @@ struct Scenario {
   OutputSettings output;
   State initial;
   std::variant<ClosedLoop, OpenLoop> control;
+  WindSettings wind;  // environment.wind (wind.hpp); off by default
 };
 
 }  // namespace tiltsim

@@ -30,6 +30,7 @@ struct Sample {
   const ActuatorValues* applied = nullptr;
   const ReferenceSample* reference = nullptr;  // null in open loop
   const ActuatorValues* command = nullptr;
+  const Eigen::Vector3d* wind_W = nullptr;  // [m/s] the wind over [t, t + dt); null without wind
 };
 
 class SampleSink {
@@ -42,7 +43,8 @@ struct RunResult {
   long steps_completed = 0;  // integration steps taken
   double t_end = 0.0;        // [s] time of the last finite state
   std::optional<RunFailure> failure;
-  RunMetrics metrics;  // over every step (metrics.hpp); no settling time if the run failed
+  RunMetrics metrics;           // over every step (metrics.hpp); no settling time if the run failed
+  double max_wind_speed = 0.0;  // [m/s] largest |v_wind_W| over the steps; 0 without wind
 };
 
 // Called every kProgressInterval steps with the current time and the run's duration [s]; the
