@@ -4,7 +4,11 @@
 // nothing and only the first and last samples are written, so `per_step` is the mean cost of one
 // step over the mission, without output.
 //
-// A new model, integrator or hover feedforward is one line in its table below.
+// A new model, integrator or hover feedforward is one line in its table below. The air variants
+// (BM_Step/<model>/<integrator>/theorem/<air>) fly the same mission in wind: a mean wind, a gust
+// and Dryden turbulence on the drag of Luukkonen's vehicle (model.md §13), and the same with rotor
+// drag; against the still-air BM_Step of the same model and integrator they give the cost of the
+// wind models.
 #include <benchmark/benchmark.h>
 
 #include <functional>
@@ -12,6 +16,7 @@
 #include <string>
 
 #include "bench_fixtures.hpp"
+#include "tiltsim/model/wind.hpp"
 #include "tiltsim/sim/time_grid.hpp"
 #include "tiltsim/trim/trim.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
@@ -45,6 +50,23 @@ const Variant kHovers[] = {
      }},
 };
 
+const Variant kAirs[] = {
+    {"wind",
+     [](Scenario& s) {
+       s.vehicle.linear_drag = {0.25, 0.25, 0.25};
+       s.wind.enabled = true;
+       s.wind.mean = {0.0, 3.0, 0.0};
+       s.wind.gusts = {Gust{6.0, 2.0, {3.0, 0.0, 0.0}}};
+       s.wind.turbulence = mil_f_8785c_low_altitude(15.4, kLowAltitudeMin);
+       s.wind.turbulence->airspeed = default_turbulence_airspeed(s.wind.mean);
+     }},
+    {"wind_rotor_drag",
+     [](Scenario& s) {
+       kAirs[0].apply(s);
+       s.vehicle.rotor_drag_coefficient = 1e-4;
+     }},
+};
+
 void run_mission(benchmark::State& st, const Scenario& scenario) {
   const long steps = TimeGrid::steps_for(scenario.sim.dt, scenario.sim.duration);
   NullSink sink;
@@ -71,6 +93,23 @@ void register_step_benchmarks() {
         scenario.output.every = TimeGrid::steps_for(scenario.sim.dt, scenario.sim.duration);
         const std::string name =
             std::string("BM_Step/") + model.name + "/" + integrator.name + "/" + hover.name;
+        benchmark::RegisterBenchmark(name.c_str(), [scenario](benchmark::State& st) {
+          run_mission(st, scenario);
+        })->Unit(benchmark::kMillisecond);
+      }
+    }
+  }
+  for (const Variant& model : kModels) {
+    for (const Variant& integrator : kIntegrators) {
+      for (const Variant& air : kAirs) {
+        Scenario scenario = paper_scenario();
+        model.apply(scenario);
+        integrator.apply(scenario);
+        kHovers[0].apply(scenario);
+        air.apply(scenario);
+        scenario.output.every = TimeGrid::steps_for(scenario.sim.dt, scenario.sim.duration);
+        const std::string name = std::string("BM_Step/") + model.name + "/" + integrator.name +
+                                 "/" + kHovers[0].name + "/" + air.name;
         benchmark::RegisterBenchmark(name.c_str(), [scenario](benchmark::State& st) {
           run_mission(st, scenario);
         })->Unit(benchmark::kMillisecond);

@@ -18,6 +18,7 @@ max_yaw_error_deg: 0.8588604689887601
 settling_start_s: 9
 settling_band_m: 0.12809761902549166
 settling_time_s: 0
+max_wind_speed_m_s: 0
 max_rotor_speed_rad_s: 687.788531653398
 max_rotor_speed_t_s: 7.958
 rotor_speed_min_rad_s: 0

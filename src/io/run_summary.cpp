@@ -74,12 +74,12 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(tracked("settling_band_m", m.settling.band));
   f.push_back(tracking ? optional_number("settling_time_s", m.settling_time)
                        : null("settling_time_s"));
+  f.push_back(number("max_wind_speed_m_s", result.max_wind_speed));  // 0 without wind
   f.push_back(number("max_rotor_speed_rad_s", m.max_rotor_speed));
   f.push_back(number("max_rotor_speed_t_s", m.max_rotor_speed_t));
   f.push_back(number("rotor_speed_min_rad_s", m.rotor_limits.min));
   f.push_back(number("rotor_speed_max_rad_s", m.rotor_limits.max));  // null: no upper limit
   f.push_back(number("time_at_rotor_limit_s", m.time_at_rotor_limit));
-  f.push_back(number("max_wind_speed_m_s", result.max_wind_speed));  // 0 without wind
   f.push_back(number("wall_time_s", wall_time));
   return f;
 }
