@@ -52,17 +52,19 @@ bool rotor_wrench_held_over_step(const Vehicle& vehicle) {
 
 // The stages of StepDerivative, one per model (each a direct call of its derivative).
 StateDot rigid_body_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
-                          const Wrench& /*held*/, const Eigen::Vector3d& /*v_wind_W*/) {
+                          const StepDerivative::HeldStep& /*held*/,
+                          const Eigen::Vector3d& /*v_wind_W*/) {
   return rigid_body_vehicle_derivative(vehicle, state, drive);
 }
 StateDot paper_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
-                     const Wrench& /*held*/, const Eigen::Vector3d& /*v_wind_W*/) {
+                     const StepDerivative::HeldStep& /*held*/,
+                     const Eigen::Vector3d& /*v_wind_W*/) {
   return paper_vehicle_derivative(vehicle, state, drive);
 }
 StateDot held_wrench_stage(const Vehicle& vehicle, const State& state,
-                           const ActuatorDrive& /*drive*/, const Wrench& held,
+                           const ActuatorDrive& /*drive*/, const StepDerivative::HeldStep& held,
                            const Eigen::Vector3d& /*v_wind_W*/) {
-  return rigid_body_derivative(vehicle, state, held);
+  return rigid_body_derivative(vehicle, state, held.rotors);
 }
 
 // ---- in wind or with rotor drag (docs/model.md, "Wind and turbulence") --------------------
@@ -80,7 +82,7 @@ void add(Wrench& to, const Wrench& w) {
 }
 
 StateDot rigid_body_air_stage(const Vehicle& vehicle, const State& state,
-                              const ActuatorDrive& drive, const Wrench& /*held*/,
+                              const ActuatorDrive& drive, const StepDerivative::HeldStep& /*held*/,
                               const Eigen::Vector3d& v_wind_W) {
   const ActuatorValues& actual = state.actuators;
   const ActuatorRates rates = actuator_rates(vehicle.actuators, actual, drive);
@@ -97,7 +99,8 @@ StateDot rigid_body_air_stage(const Vehicle& vehicle, const State& state,
 }
 
 StateDot paper_air_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
-                         const Wrench& /*held*/, const Eigen::Vector3d& v_wind_W) {
+                         const StepDerivative::HeldStep& /*held*/,
+                         const Eigen::Vector3d& v_wind_W) {
   const ActuatorValues& actual = state.actuators;
   const ActuatorRates rates = actuator_rates(vehicle.actuators, actual, drive);
   Eigen::Vector3d tau_extra = Eigen::Vector3d::Zero();
@@ -115,15 +118,19 @@ StateDot paper_air_stage(const Vehicle& vehicle, const State& state, const Actua
 }
 
 StateDot held_wrench_air_stage(const Vehicle& vehicle, const State& state,
-                               const ActuatorDrive& /*drive*/, const Wrench& held,
+                               const ActuatorDrive& /*drive*/, const StepDerivative::HeldStep& held,
                                const Eigen::Vector3d& v_wind_W) {
-  Wrench wrench = held;
-  add(wrench, rotor_drag(vehicle, state, v_wind_W));
+  if (!(vehicle.rotor_drag_coefficient > 0.0)) {
+    return rigid_body_derivative_in_wind(vehicle, state, held.rotors, v_wind_W);
+  }
+  Wrench wrench = held.rotors;
+  const Eigen::Vector3d v_air_B = state.q_WB.conjugate() * (state.v_WB - v_wind_W);
+  add(wrench, rotor_drag_wrench_B(vehicle, state.actuators, held.axes, v_air_B, state.w_WB_B));
   return rigid_body_derivative_in_wind(vehicle, state, wrench, v_wind_W);
 }
 
-using StageFn = StateDot (*)(const Vehicle&, const State&, const ActuatorDrive&, const Wrench&,
-                             const Eigen::Vector3d&);
+using StageFn = StateDot (*)(const Vehicle&, const State&, const ActuatorDrive&,
+                             const StepDerivative::HeldStep&, const Eigen::Vector3d&);
 
 StageFn whole_stage(DynamicsModel model, bool air) {
   if (model == DynamicsModel::kPaper) return air ? &paper_air_stage : &paper_stage;
@@ -148,13 +155,14 @@ StepDerivative::StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool
       whole_(whole_stage(model, air_)),
       wrench_held_(model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle)),
       stage_(wrench_held_ ? (air_ ? &held_wrench_air_stage : &held_wrench_stage) : whole_),
-      ground_(ground) {}
+      ground_(ground),
+      axes_held_(wrench_held_ && vehicle.rotor_drag_coefficient > 0.0) {}
 
 void StepDerivative::ground_contact(const State& start, State& next) const {
   if (!ground_ || !in_ground_contact(next)) return;
   // docs/model.md, "Ground": resting or lifting, by the vertical acceleration at rest there.
   const double a_z =
-      whole_(vehicle_, resting_on_ground(start, next), *drive_, rotors_, v_wind_W_).v_dot.z();
+      whole_(vehicle_, resting_on_ground(start, next), *drive_, held_, v_wind_W_).v_dot.z();
   next = tiltsim::ground_contact(start, next, a_z);
 }
 

@@ -97,9 +97,17 @@ set(TILTSIM_BAD_INPUT_CASES
   unknown_top_level_key
   unknown_vehicle_key
   unknown_waypoint_key
+  vehicle_negative_rotor_drag
   waypoint_negative_time
   waypoints_equal_times
   waypoints_not_increasing
+  wind_gust_negative_duration
+  wind_mean_length_two
+  wind_turbulence_negative_length_scale
+  wind_turbulence_negative_sigma
+  wind_turbulence_sigma_without_length
+  wind_turbulence_unknown_model
+  wind_turbulence_zero_length_scale
   zero_dt
 )
 foreach(case IN LISTS TILTSIM_BAD_INPUT_CASES)

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/allocation.hpp"
@@ -20,5 +21,14 @@ namespace tiltsim {
 // and the body rates `w_WB_B` [rad/s].
 Wrench rotor_drag_wrench_B(const Vehicle& vehicle, const ActuatorValues& actual,
                            const Eigen::Vector3d& v_air_B, const Eigen::Vector3d& w_WB_B);
+
+// The four thrust axes a_i in B at `tilts` [rad] (thrust_axis_B, allocation.hpp).
+using RotorAxes = std::array<Eigen::Vector3d, kNumRotors>;
+RotorAxes thrust_axes_B(const RotorVector& tilts);
+
+// The same with the axes of actual.tilts given (held over a step: no trigonometry per stage).
+Wrench rotor_drag_wrench_B(const Vehicle& vehicle, const ActuatorValues& actual,
+                           const RotorAxes& axes, const Eigen::Vector3d& v_air_B,
+                           const Eigen::Vector3d& w_WB_B);
 
 }  // namespace tiltsim

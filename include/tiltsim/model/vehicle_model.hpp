@@ -10,6 +10,7 @@
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/allocation.hpp"
+#include "tiltsim/model/rotor_drag.hpp"
 #include "tiltsim/model/vehicle.hpp"
 
 namespace tiltsim {
@@ -70,13 +71,14 @@ class StepDerivative {
   void begin_step(const State& start, const ActuatorDrive& drive) {
     drive_ = &drive;
     if (wrench_held_) {
-      rotors_ = rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
+      held_.rotors = rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
+      if (axes_held_) held_.axes = thrust_axes_B(start.actuators.tilts);
     }
   }
 
   // The derivative at `state`, a stage of the step begun last.
   StateDot operator()(const State& state) const {
-    return stage_(vehicle_, state, *drive_, rotors_, v_wind_W_);
+    return stage_(vehicle_, state, *drive_, held_, v_wind_W_);
   }
 
   // With sim.ground, a step from `start` that ends in the ground (ground.hpp) gets the contact:
@@ -84,11 +86,18 @@ class StepDerivative {
   // for a step that ends above the ground, `next` is left as it is.
   void ground_contact(const State& start, State& next) const;
 
+ public:
+  // What a step holds when the actuators are held over it (wrench_held_).
+  struct HeldStep {
+    Wrench rotors;   // the rotors' wrench, Eq. (M7)
+    RotorAxes axes;  // their thrust axes (with rotor drag)
+  };
+
  private:
   // The derivative at a stage: the model's whole one, or the rigid body with `held` as the wrench;
   // the air stages use `v_wind_W`, the still-air ones ignore it.
   using StageFn = StateDot (*)(const Vehicle& vehicle, const State& state,
-                               const ActuatorDrive& drive, const Wrench& held,
+                               const ActuatorDrive& drive, const HeldStep& held,
                                const Eigen::Vector3d& v_wind_W);
 
   const Vehicle& vehicle_;
@@ -97,8 +106,9 @@ class StepDerivative {
   bool wrench_held_;  // the rigid body with the rotors' wrench held over the step
   StageFn stage_;     // chosen by the constructor from the model and wrench_held_
   bool ground_;       // sim.ground
-  const ActuatorDrive* drive_ = nullptr;                // the current step's
-  Wrench rotors_;                                       // the current step's, when wrench_held_
+  const ActuatorDrive* drive_ = nullptr;  // the current step's
+  bool axes_held_ = false;                // wrench_held_ with rotor drag: the thrust axes too
+  HeldStep held_;                         // the current step's, when wrench_held_
   Eigen::Vector3d v_wind_W_ = Eigen::Vector3d::Zero();  // [m/s] the current step's
 };
 
