@@ -45,6 +45,7 @@ add_library(tiltsim_core STATIC
   # core/
   src/core/frames.cpp
   src/core/printable.cpp
+  src/core/random.cpp
   # model/
   src/model/actuators.cpp
   src/model/allocation.cpp
@@ -53,8 +54,10 @@ add_library(tiltsim_core STATIC
   src/model/ground.cpp
   src/model/paper_dynamics.cpp
   src/model/rigid_body.cpp
+  src/model/rotor_drag.cpp
   src/model/rotor_gyro.cpp
   src/model/vehicle_model.cpp
+  src/model/wind.cpp
   # control/
   src/control/feedforward_memo.cpp
   src/control/full_pose_controller.cpp

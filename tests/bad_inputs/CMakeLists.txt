@@ -16,6 +16,7 @@ set(TILTSIM_BAD_INPUT_CASES
   cli_output_no_permission
   cli_set_leading_zero
   cli_set_subtree_after_key
+  cli_seed_override_negative
   closed_and_open_loop
   correction_limit_zero
   deep_nesting_flow
@@ -99,6 +100,7 @@ set(TILTSIM_BAD_INPUT_CASES
   overflow_number
   pitch_reference_90
   string_nul_in_path
+  seed_not_whole
   tilt_90
   type_empty_waypoints
   type_every_fraction
@@ -123,9 +125,17 @@ set(TILTSIM_BAD_INPUT_CASES
   unknown_top_level_key
   unknown_vehicle_key
   unknown_waypoint_key
+  vehicle_negative_rotor_drag
   waypoint_negative_time
   waypoints_equal_times
   waypoints_not_increasing
+  wind_gust_negative_duration
+  wind_mean_length_two
+  wind_turbulence_negative_length_scale
+  wind_turbulence_negative_sigma
+  wind_turbulence_sigma_without_length
+  wind_turbulence_unknown_model
+  wind_turbulence_zero_length_scale
   zero_dt
 )
 foreach(case IN LISTS TILTSIM_BAD_INPUT_CASES)

@@ -32,6 +32,7 @@ struct Sample {
   const ActuatorValues* applied = nullptr;
   const ReferenceSample* reference = nullptr;  // null in open loop
   const ActuatorValues* command = nullptr;
+  const Eigen::Vector3d* wind_W = nullptr;  // [m/s] the wind over [t, t + dt); null without wind
 };
 
 class SampleSink {
@@ -46,7 +47,8 @@ struct RunResult {
   std::optional<double> t_last_row;    // [s] time of the last row written; empty: none
   std::optional<double> impact_speed;  // [m/s] largest -vz at a ground contact; empty: none
   std::optional<RunFailure> failure;
-  RunMetrics metrics;  // over every step (metrics.hpp); no settling time if the run failed
+  RunMetrics metrics;           // over every step (metrics.hpp); no settling time if the run failed
+  double max_wind_speed = 0.0;  // [m/s] largest |v_wind_W| over the steps; 0 without wind
 };
 
 // Called every kProgressInterval steps with the current time and the run's duration [s]; the
