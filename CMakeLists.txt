@@ -64,6 +64,8 @@ add_library(tiltsim_core STATIC
   src/trim/trim_schedule.cpp
   # sim/
   src/sim/divergence.cpp
+  src/sim/faults.cpp
+  src/sim/feedback.cpp
   src/sim/integrators.cpp
   src/sim/metrics.cpp
   src/sim/scenario.cpp
@@ -83,6 +85,7 @@ add_library(tiltsim_core STATIC
   # config/
   src/config/input_guard.cpp
   src/config/loader.cpp
+  src/config/feedback_keys.cpp
   src/config/model_keys.cpp
   src/config/overrides.cpp
   src/config/scenario_document.cpp

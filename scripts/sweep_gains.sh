@@ -3,9 +3,10 @@
 #
 #   scripts/sweep_gains.sh SCENARIO -o DIR [-j N] [--no-run | --chunks C] KEY=V1,V2,... [KEY=START:STOP:STEP ...]
 #
-# KEY is any `tiltsim run --set` key (gains.kp_phi, vehicle.mass, sim.integrator, ...). Values are
-# a comma-separated list (commas inside [...] or {...} do not split: initial.position=[0,0,1],[0,0,2])
-# or an inclusive numeric range START:STOP:STEP (STEP > 0).
+# KEY is any `tiltsim run --set` key (gains.kp_phi, vehicle.mass, sim.integrator, seed, ...).
+# Values are a comma-separated list (commas inside [...] or {...} do not split:
+# initial.position=[0,0,1],[0,0,2]), an inclusive numeric range START:STOP:STEP (STEP > 0), or an
+# inclusive integer range START:STOP (a Monte Carlo over seeds: seed=1:200).
 #
 # Writes, under DIR:
 #   jobs.txt      one `tiltsim run ...` command line per run (all runs), for other executors
@@ -38,7 +39,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/tiltsim_bin.sh"
 
-usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,37p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "sweep_gains: error: $*" >&2; exit 2; }
 
 scenario="" outdir="" jobs="" no_run=0 chunks=""
@@ -77,6 +78,11 @@ number_re='^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$'
 expand() {
   local spec="$1" key="$2"
   IFS=: read -r a b s extra <<<"$spec"
+  if [[ "$spec" =~ ^[-+]?[0-9]+:[-+]?[0-9]+$ ]]; then
+    [[ $((b)) -ge $((a)) ]] || die "$key=$spec: an integer range needs STOP >= START"
+    seq "$((a))" "$((b))"
+    return
+  fi
   if [[ "$spec" == *:*:* && -z "${extra:-}" && "$a" =~ $number_re && "$b" =~ $number_re && "$s" =~ $number_re ]]; then
     awk -v a="$a" -v b="$b" -v s="$s" 'BEGIN {
       if (!(s > 0) || b < a) exit 1

@@ -106,7 +106,8 @@ ExitCode run(const RunOptions& options) {
   try {
     CsvWriter writer(file.get(), out);
     TimeseriesSink sink(writer, std::holds_alternative<ClosedLoop>(scenario.control),
-                        actuator_model_active(scenario.vehicle.actuators));
+                        actuator_model_active(scenario.vehicle.actuators),
+                        scenario.output.measured);
     ProgressLine progress("tiltsim: " + scenario.name, options.progress && !options.quiet);
     const auto start = std::chrono::steady_clock::now();
     const RunResult result = simulate(

@@ -142,6 +142,8 @@ inline constexpr Section kSimSection = {
 inline constexpr KeySpec kOutputKeys[] = {
     whole_number_key("every", kOptional, "Write every N-th step to the CSV (default 1).",
                      at_least(1)),
+    boolean_key("measured", kOptional,
+                "Closed loop: add the controller's sample as the _meas columns (default false)."),
 };
 inline constexpr Section kOutputSection = {
     "output", "What the CSV holds.", span_of(kOutputKeys), {}};
@@ -202,12 +204,72 @@ inline constexpr KeySpec kOpenLoopKeys[] = {
 inline constexpr Section kOpenLoopSection = {
     "open_loop[]", "An open-loop command entry.", span_of(kOpenLoopKeys), {}};
 
+// ---- feedback and faults (feedback.hpp, faults.hpp; docs/faults.md) ------------------------
+
+inline constexpr KeySpec kFeedbackNoiseKeys[] = {
+    number_key("position_m", kOptional, "m", "Standard deviation of the position noise.",
+               at_least(0)),
+    number_key("velocity_m_s", kOptional, "m/s", "Standard deviation of the velocity noise.",
+               at_least(0)),
+    number_key("attitude_deg", kOptional, "deg",
+               "Standard deviation of each component of the attitude noise (a body-frame "
+               "rotation vector).",
+               at_least(0)),
+    number_key("rate_rad_s", kOptional, "rad/s", "Standard deviation of the body-rate noise.",
+               at_least(0)),
+    number_key("gyro_bias_rate_rad_s_sqrt_s", kOptional, "rad/s/sqrt(s)",
+               "Gyro-bias random walk: the bias's standard deviation grows as this times sqrt(t).",
+               at_least(0)),
+};
+inline constexpr Section kFeedbackNoiseSection = {
+    "feedback.noise",
+    "Gaussian noise on the controller's sample (default: none).",
+    span_of(kFeedbackNoiseKeys),
+    {}};
+
+inline constexpr KeySpec kFeedbackKeys[] = {
+    number_key("rate_hz", kOptional, "Hz",
+               "The controller's rate (default: every step); commands are held in between.",
+               above(0), "1 / (rate_hz sim.dt) must be a whole number of steps"),
+    number_key("delay_s", kOptional, "s",
+               "The controller sees the state this late (default 0); the initial state before.",
+               at_least(0), "it must be a whole number of steps of sim.dt, shorter than the run"),
+    section_key("noise", ValueKind::kMap, kOptional, "Measurement noise.", kFeedbackNoiseSection),
+};
+inline constexpr Section kFeedbackSection = {
+    "feedback",
+    "What the closed-loop controller sees: the state sampled at its rate, late and noisy "
+    "(docs/faults.md).",
+    span_of(kFeedbackKeys),
+    {}};
+
+inline constexpr Bounds kRotorNumberBounds = {
+    BoundKind::kInclusive, 1, BoundKind::kInclusive, kNumRotors, {}, {}};
+inline constexpr KeySpec kFaultKeys[] = {
+    number_key("t", kRequired, "s", "Time from which the fault acts.", at_least(0)),
+    whole_number_key("rotor", kOptional, "A rotor fault on rotor 1-4 (with effectiveness).",
+                     kRotorNumberBounds),
+    whole_number_key("servo", kOptional, "A servo fault on servo 1-4 (with stuck: true).",
+                     kRotorNumberBounds),
+    number_key("effectiveness", kOptional, "",
+               "Rotor fault: the fraction of thrust and torque left (0: lost).",
+               {BoundKind::kInclusive, 0, BoundKind::kInclusive, 1, {}, {}}),
+    boolean_key("stuck", kOptional, "Servo fault: true, the servo freezes at its tilt at t."),
+};
+inline constexpr Section kFaultSection = {
+    "faults[]",
+    "An actuator fault: {t, rotor, effectiveness} or {t, servo, stuck: true}; each entry has "
+    "exactly one of rotor and servo.",
+    span_of(kFaultKeys),
+    {}};
+
 // ---- scenario (the top level) ---------------------------------------------------------------
 
 inline constexpr std::string_view kClosedLoopKeys[] = {"gains", "reference"};
 inline constexpr std::string_view kOpenLoopKey[] = {"open_loop"};
 // The keys not allowed together with open_loop, in the order the loader looks for them.
-inline constexpr std::string_view kClosedLoopOnly[] = {"gains", "reference", "controller"};
+inline constexpr std::string_view kClosedLoopOnly[] = {"gains", "reference", "controller",
+                                                       "feedback"};
 inline constexpr Variant kScenarioVariants[] = {
     {"Closed loop: gains and reference.", span_of(kClosedLoopKeys), span_of(kOpenLoopKey)},
     {"Open loop: an open_loop schedule.", span_of(kOpenLoopKey), span_of(kClosedLoopOnly)},
@@ -227,6 +289,11 @@ inline constexpr KeySpec kScenarioKeys[] = {
                 kReferenceSection),
     section_key("controller", ValueKind::kMap, kOptional, "Closed loop: controller options.",
                 kControllerSection),
+    section_key("feedback", ValueKind::kMap, kOptional,
+                "Closed loop: the controller's rate, delay and measurement noise.",
+                kFeedbackSection),
+    section_key("faults", ValueKind::kMapList, kOptional,
+                "Actuator faults: a rotor losing effectiveness, a servo stuck.", kFaultSection),
 };
 inline constexpr Section kScenarioSection = {
     "scenario",

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "config/feedback_keys.hpp"
 #include "config/key_tables.hpp"
 #include "config/model_keys.hpp"
 #include "config/scenario_document.hpp"
@@ -132,6 +133,7 @@ OutputSettings read_output(const YamlValue& value) {
   SectionReader m(value, config::kOutputSection);
   OutputSettings o;
   if (m.has("every")) o.every = m.whole_number("every");
+  if (m.has("measured")) o.measured = m.boolean("measured");
   m.finish();
   return o;
 }
@@ -258,7 +260,12 @@ Scenario read_scenario_tree(const ScenarioDocument& doc) {
     c.reference = read_reference(reference);
     if (c.hover == HoverMode::kTrim) check_trim_schedule(s.vehicle, c.reference, reference);
     s.control = std::move(c);
+    if (m.has("feedback")) s.feedback = read_feedback(m.take("feedback"), s.sim);
   }
+  if (s.output.measured && has_open_loop) {
+    m.take("output").fail("measured: true needs a closed loop (an open loop measures nothing)");
+  }
+  if (m.has("faults")) s.faults = read_faults(m.maps("faults"));
   m.finish();
   return s;
 }

@@ -1,5 +1,8 @@
 #include "tiltsim/io/run_summary.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -27,6 +30,16 @@ DocumentField boolean(const char* name, bool value) {
 }
 
 DocumentField null(const char* name) { return {name, DocumentValue::null(), ""}; }
+
+// The times of the scenario's faults, ascending, joined by ';' ("6" or "2;6.5"); null without.
+DocumentField fault_times(std::vector<Fault> faults) {
+  if (faults.empty()) return null("fault_times_s");
+  std::stable_sort(faults.begin(), faults.end(),
+                   [](const Fault& a, const Fault& b) { return a.t < b.t; });
+  std::string joined;
+  for (const Fault& f : faults) joined += (joined.empty() ? "" : ";") + fmt::format("{}", f.t);
+  return text("fault_times_s", joined);
+}
 
 std::string csv_cell(const DocumentValue& v) {
   if (v.kind == DocumentValue::Kind::kNull) return "";
@@ -63,6 +76,7 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(result.failure ? number("diverged_t_s", result.failure->t) : null("diverged_t_s"));
   f.push_back(result.failure ? text("diverged_variable", result.failure->variable)
                              : null("diverged_variable"));
+  f.push_back(fault_times(scenario.faults));
   f.push_back(tracked("final_position_error_m", m.final_position_error));
   f.push_back(tracked("rms_position_error_m", m.rms_position_error));
   f.push_back(tracked("max_position_error_m", m.max_position_error));
@@ -70,6 +84,7 @@ Document run_summary_fields(const Scenario& scenario, const RunResult& result, d
   f.push_back(tracked("max_roll_error_deg", rad_to_deg(m.max_attitude_error.roll)));
   f.push_back(tracked("max_pitch_error_deg", rad_to_deg(m.max_attitude_error.pitch)));
   f.push_back(tracked("max_yaw_error_deg", rad_to_deg(m.max_attitude_error.yaw)));
+  f.push_back(tracked("rms_attitude_error_deg", rad_to_deg(m.rms_attitude_error)));
   f.push_back(tracked("settling_start_s", m.settling.t_start));
   f.push_back(tracked("settling_band_m", m.settling.band));
   f.push_back(tracking ? optional_number("settling_time_s", m.settling_time)

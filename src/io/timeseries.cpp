@@ -7,9 +7,10 @@ namespace {
 constexpr std::size_t kStateColumns = 21;
 constexpr std::size_t kReferenceColumns = 6;
 constexpr std::size_t kCommandColumns = 8;
+constexpr std::size_t kMeasuredColumns = 12;
 }  // namespace
 
-std::vector<std::string> timeseries_columns(bool closed_loop, bool commands) {
+std::vector<std::string> timeseries_columns(bool closed_loop, bool commands, bool measured) {
   std::vector<std::string> columns = {
       "t", "x", "y",  "z",  "vx", "vy", "vz",        "roll_deg",  "pitch_deg", "yaw_deg",  "p",
       "q", "r", "w1", "w2", "w3", "w4", "tilt1_deg", "tilt2_deg", "tilt3_deg", "tilt4_deg"};
@@ -23,19 +24,25 @@ std::vector<std::string> timeseries_columns(bool closed_loop, bool commands) {
                           "tilt3_cmd_deg", "tilt4_cmd_deg"})
       columns.emplace_back(c);
   }
+  if (measured) {
+    for (const char* c :
+         {"x_meas", "y_meas", "z_meas", "vx_meas", "vy_meas", "vz_meas", "roll_meas_deg",
+          "pitch_meas_deg", "yaw_meas_deg", "p_meas", "q_meas", "r_meas"})
+      columns.emplace_back(c);
+  }
   return columns;
 }
 
-TimeseriesSink::TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands)
-    : writer_(writer), closed_loop_(closed_loop), commands_(commands) {
-  writer_.header(timeseries_columns(closed_loop_, commands_));
+TimeseriesSink::TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands, bool measured)
+    : writer_(writer), closed_loop_(closed_loop), commands_(commands), measured_(measured) {
+  writer_.header(timeseries_columns(closed_loop_, commands_, measured_));
 }
 
 void TimeseriesSink::write(const Sample& sample) {
   const State& s = *sample.state;
   const ActuatorValues& u = *sample.applied;
   const EulerAngles e = euler_from_quaternion(s.q_WB);
-  std::array<double, kStateColumns + kReferenceColumns + kCommandColumns> v = {
+  std::array<double, kStateColumns + kReferenceColumns + kCommandColumns + kMeasuredColumns> v = {
       sample.t,
       s.p_WB.x(),
       s.p_WB.y(),
@@ -70,6 +77,15 @@ void TimeseriesSink::write(const Sample& sample) {
   if (commands_ && sample.command != nullptr) {
     for (int i = 0; i < kNumRotors; ++i) v[count++] = sample.command->rotor_speeds[i];
     for (int i = 0; i < kNumRotors; ++i) v[count++] = rad_to_deg(sample.command->tilts[i]);
+  }
+  if (measured_) {
+    const State& m = sample.measured != nullptr ? *sample.measured : s;
+    const EulerAngles em = euler_from_quaternion(m.q_WB);
+    const double measured[kMeasuredColumns] = {
+        m.p_WB.x(),         m.p_WB.y(),   m.p_WB.z(),          m.v_WB.x(),
+        m.v_WB.y(),         m.v_WB.z(),   rad_to_deg(em.roll), rad_to_deg(em.pitch),
+        rad_to_deg(em.yaw), m.w_WB_B.x(), m.w_WB_B.y(),        m.w_WB_B.z()};
+    for (const double x : measured) v[count++] = x;
   }
   writer_.row(v.data(), count);
 }

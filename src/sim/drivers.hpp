@@ -7,10 +7,12 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "control/feedforward_memo.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/paper_controller.hpp"
+#include "tiltsim/sim/feedback.hpp"
 #include "tiltsim/sim/metrics.hpp"
 #include "tiltsim/sim/scenario.hpp"
 #include "tiltsim/trim/trim_schedule.hpp"
@@ -22,6 +24,7 @@ struct DriverOutput {
   ActuatorValues command;  // [rad/s], [rad] asked for over [t, t + dt), before limits and lags
   EulerAngles attitude;    // [rad] of state.q_WB as the controller measured it ({} open loop)
   const ReferenceSample* reference = nullptr;  // the reference at t; null in open loop
+  const State* measured = nullptr;  // what the controller saw (FeedbackDriver); null: the state
 };
 
 class ClosedLoopDriver {
@@ -45,6 +48,12 @@ class ClosedLoopDriver {
     return {control.command, control.attitude, &reference_};
   }
 
+  // The reference at t, for a step at which the controller does not run (FeedbackDriver).
+  const ReferenceSample* reference_at(double t) {
+    reference_ = loop_.reference.at(t);
+    return &reference_;
+  }
+
   std::optional<SettlingSpec> settling() const { return settling_spec(loop_.reference); }
 
  private:
@@ -54,6 +63,37 @@ class ClosedLoopDriver {
   ReferenceSample reference_;                 // the last step's, which its DriverOutput points to
   TheoremHoverMemo theorem_hover_memo_;
   FeedforwardMemo feedforward_memo_;
+};
+
+// A closed-loop driver behind the feedback stage (feedback.hpp): the controller runs every N-th
+// step on the delayed, noisy sample and its command is held in between; the metrics and the output
+// get the true attitude and the reference at every step. Chosen once by simulate() when the
+// scenario has `feedback:`.
+template <class Inner>
+class FeedbackDriver {
+ public:
+  FeedbackDriver(Inner inner, Feedback feedback)
+      : inner_(std::move(inner)), feedback_(std::move(feedback)) {}
+
+  DriverOutput command(double t, const State& state) {
+    feedback_.push(state);
+    const ReferenceSample* reference = nullptr;
+    if (feedback_.controller_runs()) {
+      const DriverOutput controlled = inner_.command(t, feedback_.measure());
+      held_ = controlled.command;
+      reference = controlled.reference;
+    } else {
+      reference = inner_.reference_at(t);
+    }
+    return {held_, euler_from_quaternion(state.q_WB), reference, &feedback_.measured()};
+  }
+
+  std::optional<SettlingSpec> settling() const { return inner_.settling(); }
+
+ private:
+  Inner inner_;
+  Feedback feedback_;
+  ActuatorValues held_;  // the controller's last command
 };
 
 class OpenLoopDriver {

@@ -53,10 +53,14 @@ void MetricsAccumulator::add(double t, const State& state, const EulerAngles& at
       m_.max_position_error = error;
       m_.max_position_error_t = t;
     }
+    const double e_roll = wrap_angle(attitude.roll - reference->attitude.roll);
+    const double e_pitch = wrap_angle(attitude.pitch - reference->attitude.pitch);
+    const double e_yaw = wrap_angle(attitude.yaw - reference->attitude.yaw);
     EulerAngles& e = m_.max_attitude_error;
-    e.roll = std::max(e.roll, std::abs(wrap_angle(attitude.roll - reference->attitude.roll)));
-    e.pitch = std::max(e.pitch, std::abs(wrap_angle(attitude.pitch - reference->attitude.pitch)));
-    e.yaw = std::max(e.yaw, std::abs(wrap_angle(attitude.yaw - reference->attitude.yaw)));
+    e.roll = std::max(e.roll, std::abs(e_roll));
+    e.pitch = std::max(e.pitch, std::abs(e_pitch));
+    e.yaw = std::max(e.yaw, std::abs(e_yaw));
+    sum_squared_attitude_error_ += e_roll * e_roll + e_pitch * e_pitch + e_yaw * e_yaw;
     if (t >= m_.settling.t_start) {
       if (error > m_.settling.band) {
         in_band_since_.reset();
@@ -87,6 +91,8 @@ RunMetrics MetricsAccumulator::finish() const {
   RunMetrics out = m_;
   if (m_.has_reference && m_.samples > 0) {
     out.rms_position_error = std::sqrt(sum_squared_error_ / static_cast<double>(m_.samples));
+    out.rms_attitude_error =
+        std::sqrt(sum_squared_attitude_error_ / static_cast<double>(m_.samples));
     if (in_band_since_) out.settling_time = *in_band_since_ - m_.settling.t_start;
   }
   out.time_at_rotor_limit =

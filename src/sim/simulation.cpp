@@ -7,6 +7,8 @@
 #include "tiltsim/model/actuators.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/faults.hpp"
+#include "tiltsim/sim/feedback.hpp"
 #include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/sim/metrics.hpp"
 #include "tiltsim/sim/time_grid.hpp"
@@ -33,6 +35,7 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
               const ProgressFn& progress) {
   const ActuatorParams& actuators = scenario.vehicle.actuators;
   StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground);
+  FaultSchedule faults(scenario.faults, grid);
   const AbortCheck abort_check(scenario.sim.abort);
   MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(scenario.vehicle), driver.settling());
   const long every = scenario.output.every;
@@ -41,16 +44,20 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
   for (long k = 0;; ++k) {
     const double t = grid.time(k);
     const bool last = k == grid.steps();
-    // reference -> operating point -> controller (or the open-loop schedule)
+    // faults whose time has come (faults.hpp) -> reference -> operating point -> controller (or
+    // the open-loop schedule)
+    faults.begin_step(k, state.actuators, dynamics);
     const DriverOutput out = driver.command(t, state);
-    // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
-    const ActuatorDrive drive = actuator_drive(actuators, out.command, state.actuators, grid.dt());
+    // -> actuators: the command (a stuck servo's tilt where it froze), clamped, is held over
+    // [t, t + dt); ideal channels take it now
+    const ActuatorDrive drive =
+        actuator_drive(actuators, faults.command(out.command), state.actuators, grid.dt());
     state.actuators = actuators_at_step_start(actuators, state.actuators, drive);
     // -> output of the sample at t (metrics over every step, a row every output.every)
     metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
     if (progress && k % kProgressInterval == 0) progress(t, scenario.sim.duration);
     if (k % every == 0 || last) {
-      sink.write({t, &state, &state.actuators, out.reference, &out.command});
+      sink.write({t, &state, &state.actuators, out.reference, &out.command, out.measured});
     }
     result.t_end = t;
     if (last) break;
@@ -78,7 +85,13 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
 RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn& progress) {
   const TimeGrid grid = time_grid(scenario);
   if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
-    return run(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), sink, progress);
+    ClosedLoopDriver driver(scenario.vehicle, *loop);
+    if (scenario.feedback) {
+      Feedback feedback(*scenario.feedback, grid.dt(), scenario.seed, scenario.initial);
+      return run(scenario, grid, FeedbackDriver<ClosedLoopDriver>(driver, std::move(feedback)),
+                 sink, progress);
+    }
+    return run(scenario, grid, std::move(driver), sink, progress);
   }
   return run(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink, progress);
 }

@@ -3,7 +3,11 @@
 //   t,x,y,z,vx,vy,vz,roll_deg,pitch_deg,yaw_deg,p,q,r,w1,w2,w3,w4,tilt1_deg..tilt4_deg
 //   [,x_ref,y_ref,z_ref,roll_ref_deg,pitch_ref_deg,yaw_ref_deg]
 //   [,w1_cmd,w2_cmd,w3_cmd,w4_cmd,tilt1_cmd_deg,tilt2_cmd_deg,tilt3_cmd_deg,tilt4_cmd_deg]
-// w1..w4 and tilt1_deg..tilt4_deg are the actual values; the _cmd columns what was asked for.
+//   [,x_meas,y_meas,z_meas,vx_meas,vy_meas,vz_meas,roll_meas_deg,pitch_meas_deg,yaw_meas_deg,
+//    p_meas,q_meas,r_meas]
+// w1..w4 and tilt1_deg..tilt4_deg are the actual values; the _cmd columns what was asked for;
+// the _meas columns (output.measured) the controller's last sample (feedback.hpp; without
+// feedback: the true state).
 // SI units unless the name ends in _deg; yaw wrapped to (-180, 180].
 #pragma once
 
@@ -15,17 +19,19 @@
 
 namespace tiltsim {
 
-std::vector<std::string> timeseries_columns(bool closed_loop, bool commands = false);
+std::vector<std::string> timeseries_columns(bool closed_loop, bool commands = false,
+                                            bool measured = false);
 
 class TimeseriesSink : public SampleSink {
  public:
-  TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands = false);
+  TimeseriesSink(CsvWriter& writer, bool closed_loop, bool commands = false, bool measured = false);
   void write(const Sample& sample) override;
 
  private:
   CsvWriter& writer_;
   bool closed_loop_;
   bool commands_;
+  bool measured_;
 };
 
 }  // namespace tiltsim

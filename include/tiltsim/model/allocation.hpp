@@ -42,6 +42,12 @@ struct Wrench {
 Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
                       const RotorVector& tilts);
 
+// The same with rotor i making only the fraction effectiveness[i] in [0, 1] of its thrust and
+// reaction torque (a damaged or lost rotor, docs/faults.md Eq. (X1)): Kf w_i^2 and Km w_i^2
+// become e_i Kf w_i^2 and e_i Km w_i^2. The fault path only; the plain overload is unchanged.
+Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
+                      const RotorVector& tilts, const RotorVector& effectiveness);
+
 // Eq. (19): rotor speeds from (w_h + dw_f, dw_phi, dw_theta, dw_psi), as printed.
 const Eigen::Matrix4d& mixing_matrix();
 

@@ -62,14 +62,23 @@ class StepDerivative {
   void begin_step(const State& start, const ActuatorDrive& drive) {
     drive_ = &drive;
     if (wrench_held_) {
-      rotors_ = rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
+      rotors_ = faulty_
+                    ? rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts,
+                                     effectiveness_)
+                    : rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
     }
   }
 
   // The derivative at `state`, a stage of the step begun last.
   StateDot operator()(const State& state) const {
-    return stage_(vehicle_, state, *drive_, rotors_);
+    return stage_(vehicle_, state, *drive_, rotors_, effectiveness_);
   }
+
+  // From the next step on, rotor i makes only the fraction effectiveness[i] in [0, 1] of its
+  // thrust and reaction torque (a rotor fault, docs/faults.md Eq. (X1)); its speed and gyroscopic
+  // torque are unchanged. A run without a rotor fault never calls this and keeps the plain path.
+  void set_rotor_effectiveness(const RotorVector& effectiveness);
+  const RotorVector& rotor_effectiveness() const { return effectiveness_; }
 
   // With sim.ground, a step from `start` that ends in the ground (ground.hpp) gets the contact:
   // `next` is changed in place, using the whole derivative at rest on the ground. Otherwise, and
@@ -78,8 +87,10 @@ class StepDerivative {
 
  private:
   // The derivative at a stage: the model's whole one, or the rigid body with `held` as the wrench.
+  // `effectiveness` is used only by the fault stages (set_rotor_effectiveness).
   using StageFn = StateDot (*)(const Vehicle& vehicle, const State& state,
-                               const ActuatorDrive& drive, const Wrench& held);
+                               const ActuatorDrive& drive, const Wrench& held,
+                               const RotorVector& effectiveness);
 
   const Vehicle& vehicle_;
   VehicleDerivativeFn whole_;  // the model's whole derivative
@@ -88,6 +99,9 @@ class StepDerivative {
   bool ground_;                // sim.ground
   const ActuatorDrive* drive_ = nullptr;  // the current step's
   Wrench rotors_;                         // the current step's, when wrench_held_
+  DynamicsModel model_;
+  bool faulty_ = false;  // set_rotor_effectiveness was called: the fault stages
+  RotorVector effectiveness_ = RotorVector::Ones();
 };
 
 }  // namespace tiltsim

@@ -49,6 +49,8 @@ struct RunMetrics {
   double max_position_error = 0.0;    // [m]
   double max_position_error_t = 0.0;  // [s]
   EulerAngles max_attitude_error;     // [rad] per axis, wrapped to (-pi, pi] before |.|
+  // [rad] over every state: sqrt(mean(e_roll^2 + e_pitch^2 + e_yaw^2)), the same wrapped errors
+  double rms_attitude_error = 0.0;
   SettlingSpec settling;
   std::optional<double> settling_time;  // [s] after settling.t_start; empty if not settled by t_end
   // Actuators (applied values).
@@ -79,8 +81,9 @@ class MetricsAccumulator {
  private:
   double dt_;
   RunMetrics m_;
-  double sum_squared_error_ = 0.0;       // [m^2]
-  std::optional<double> in_band_since_;  // [s] start of the current stretch inside the band
+  double sum_squared_error_ = 0.0;           // [m^2]
+  double sum_squared_attitude_error_ = 0.0;  // [rad^2]
+  std::optional<double> in_band_since_;      // [s] start of the current stretch inside the band
   long steps_at_limit_ = 0;
   long steps_at_tilt_limit_ = 0;
   long steps_at_tilt_rate_limit_ = 0;

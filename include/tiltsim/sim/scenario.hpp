@@ -3,6 +3,7 @@
 // computed from other fields, so a program may change any field before simulate().
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -14,6 +15,8 @@
 #include "tiltsim/model/vehicle.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/faults.hpp"
+#include "tiltsim/sim/feedback.hpp"
 #include "tiltsim/sim/integrators.hpp"
 
 namespace tiltsim {
@@ -28,7 +31,8 @@ struct SimSettings {
 };
 
 struct OutputSettings {
-  long every = 1;  // write every Nth step (the last step is always written)
+  long every = 1;         // write every Nth step (the last step is always written)
+  bool measured = false;  // output.measured: add the controller's sample (the _meas columns)
 };
 
 struct ClosedLoop {
@@ -56,6 +60,8 @@ struct Scenario {
   OutputSettings output;
   State initial;
   std::variant<ClosedLoop, OpenLoop> control;
+  std::optional<FeedbackSettings> feedback;  // closed loop; none: the true state at every step
+  std::vector<Fault> faults;                 // faults.hpp, in the file's order
 };
 
 }  // namespace tiltsim

@@ -30,6 +30,7 @@ struct Sample {
   const ActuatorValues* applied = nullptr;
   const ReferenceSample* reference = nullptr;  // null in open loop
   const ActuatorValues* command = nullptr;
+  const State* measured = nullptr;  // the controller's sample (feedback.hpp); null: the state
 };
 
 class SampleSink {
