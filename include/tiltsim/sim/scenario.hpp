@@ -3,6 +3,7 @@
 // computed from other fields, so a program may change any field before simulate().
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -11,6 +12,7 @@
 #include "tiltsim/control/gains.hpp"
 #include "tiltsim/control/operating_point.hpp"
 #include "tiltsim/control/reference.hpp"
+#include "tiltsim/core/random.hpp"
 #include "tiltsim/core/state.hpp"
 #include "tiltsim/model/vehicle.hpp"
 #include "tiltsim/model/vehicle_model.hpp"
@@ -57,6 +59,7 @@ struct Scenario {
   std::string name;  // the scenario file's stem; names the default output file
   Vehicle vehicle;
   SimSettings sim;
+  std::uint64_t seed = kDefaultSeed;  // every random stream derives from it (core/random.hpp)
   OutputSettings output;
   State initial;
   std::variant<ClosedLoop, OpenLoop> control;
