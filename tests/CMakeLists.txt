@@ -31,6 +31,8 @@ add_executable(tiltsim_tests
   unit/model/test_rotor_gyro.cpp
   unit/sim/test_divergence.cpp
   unit/sim/test_fast_paths.cpp
+  unit/sim/test_faults.cpp
+  unit/sim/test_feedback.cpp
   unit/sim/test_integrators.cpp
   unit/sim/test_metrics.cpp
   unit/sim/test_simulation.cpp
@@ -71,7 +73,7 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGE
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Batch workflows through the real binary and scripts (each prints "N passed, M failed").
-foreach(name set diff summary sweep plot progress batch)
+foreach(name set diff summary sweep plot progress batch feedback)
   add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:tiltsim>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()

@@ -78,14 +78,15 @@ std::vector<Fault> read_faults(const std::vector<YamlValue>& items) {
       f.kind = FaultKind::kRotor;
       f.index = static_cast<int>(e.whole_number("rotor")) - 1;
       if (e.has("stuck")) e.take("stuck").fail("a rotor fault has effectiveness, not stuck");
-      if (!e.has("effectiveness")) item.fail("missing required key: 'effectiveness' (rotor fault)");
+      if (!e.has("effectiveness"))
+        item.fail("a rotor fault needs 'effectiveness' (the fraction of thrust left)");
       f.effectiveness = e.number("effectiveness");
     } else {
       f.kind = FaultKind::kServo;
       f.index = static_cast<int>(e.whole_number("servo")) - 1;
       if (e.has("effectiveness"))
         e.take("effectiveness").fail("a servo fault has stuck: true, not effectiveness");
-      if (!e.has("stuck")) item.fail("missing required key: 'stuck' (servo fault)");
+      if (!e.has("stuck")) item.fail("a servo fault needs 'stuck: true'");
       const YamlValue stuck = e.take("stuck");
       if (!stuck.as_bool()) stuck.fail("must be true (a servo fault freezes the servo)");
     }

@@ -23,6 +23,20 @@ set(TILTSIM_BAD_INPUT_CASES
   encoding_latin1
   encoding_nul_byte
   every_zero
+  fault_effectiveness_above_one
+  fault_effectiveness_negative
+  fault_negative_time
+  fault_rotor_and_servo
+  fault_rotor_five
+  fault_rotor_no_effectiveness
+  fault_servo_not_stuck
+  feedback_delay_longer_than_run
+  feedback_delay_not_whole_steps
+  feedback_noise_negative
+  feedback_noise_unknown_key
+  feedback_open_loop
+  feedback_rate_above_step_rate
+  feedback_rate_not_whole_steps
   file_gains_comments_only
   file_scenario_directory
   file_scenario_missing
