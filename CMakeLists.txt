@@ -48,6 +48,8 @@ add_library(tiltsim_core STATIC
   # model/
   src/model/actuators.cpp
   src/model/allocation.cpp
+  src/model/plane_search.cpp
+  src/model/wrench_allocation.cpp
   src/model/ground.cpp
   src/model/paper_dynamics.cpp
   src/model/rigid_body.cpp
@@ -55,6 +57,7 @@ add_library(tiltsim_core STATIC
   src/model/vehicle_model.cpp
   # control/
   src/control/feedforward_memo.cpp
+  src/control/full_pose_controller.cpp
   src/control/operating_point.cpp
   src/control/paper_controller.cpp
   src/control/reference.cpp

@@ -25,6 +25,7 @@ void FaultSchedule::activate(long k, const ActuatorValues& actual, StepDerivativ
       // A second fault on the same rotor replaces the first's effectiveness.
       effectiveness_[f.index] = f.effectiveness;
       rotor_changed = true;
+      ++rotor_faults_active_;
     } else if (!stuck_[f.index]) {
       stuck_[f.index] = true;
       frozen_tilts_[f.index] = actual.tilts[f.index];

@@ -31,13 +31,13 @@ TimeGrid time_grid(const Scenario& scenario) {
 // The executive: every stage of a step, in the order of simulation.hpp. `Driver` is a driver of
 // drivers.hpp, chosen once by simulate(), so the loop has no branch on the control mode.
 template <class Driver>
-RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, SampleSink& sink,
-              const ProgressFn& progress) {
+RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, FaultSchedule& faults,
+              SampleSink& sink, const ProgressFn& progress) {
   const ActuatorParams& actuators = scenario.vehicle.actuators;
   StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground);
-  FaultSchedule faults(scenario.faults, grid);
   const AbortCheck abort_check(scenario.sim.abort);
   MetricsAccumulator metrics(grid.dt(), rotor_speed_limits(scenario.vehicle), driver.settling());
+  metrics.track_allocation(Driver::kAllocates);
   const long every = scenario.output.every;
   RunResult result;
   State state = scenario.initial;
@@ -62,6 +62,7 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     result.t_end = t;
     if (last) break;
     metrics.add_saturation(drive.saturated);
+    metrics.add_allocation_saturation(out.allocation_saturated);
     // -> dynamics -> integrator (the drive held over [t, t + dt)) -> ground contact
     dynamics.begin_step(state, drive);
     State next = step(scenario.sim.integrator, state, grid.dt(), dynamics);
@@ -80,20 +81,35 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
   return result;
 }
 
+// A closed-loop driver, behind the feedback stage when the scenario has `feedback:` (chosen once).
+template <class Driver>
+RunResult run_closed_loop(const Scenario& scenario, const TimeGrid& grid, Driver driver,
+                          FaultSchedule& faults, SampleSink& sink, const ProgressFn& progress) {
+  if (scenario.feedback) {
+    Feedback feedback(*scenario.feedback, grid.dt(), scenario.seed, scenario.initial);
+    return run(scenario, grid, FeedbackDriver<Driver>(std::move(driver), std::move(feedback)),
+               faults, sink, progress);
+  }
+  return run(scenario, grid, std::move(driver), faults, sink, progress);
+}
+
 }  // namespace
 
 RunResult simulate(const Scenario& scenario, SampleSink& sink, const ProgressFn& progress) {
   const TimeGrid grid = time_grid(scenario);
+  FaultSchedule faults(scenario.faults, grid);  // the run's (faults.hpp), which fault_aware reads
   if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
-    ClosedLoopDriver driver(scenario.vehicle, *loop);
-    if (scenario.feedback) {
-      Feedback feedback(*scenario.feedback, grid.dt(), scenario.seed, scenario.initial);
-      return run(scenario, grid, FeedbackDriver<ClosedLoopDriver>(driver, std::move(feedback)),
-                 sink, progress);
+    if (loop->law == ControlLaw::kFullPose) {
+      return run_closed_loop(
+          scenario, grid,
+          FullPoseDriver(scenario.vehicle, *loop, loop->fault_aware ? &faults : nullptr), faults,
+          sink, progress);
     }
-    return run(scenario, grid, std::move(driver), sink, progress);
+    return run_closed_loop(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), faults, sink,
+                           progress);
   }
-  return run(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink, progress);
+  return run(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), faults, sink,
+             progress);
 }
 
 }  // namespace tiltsim

@@ -50,8 +50,10 @@ class FaultSchedule {
     return adjusted_;
   }
 
-  // The rotors' effectiveness in force (ones before any rotor fault).
+  // The rotors' effectiveness in force (ones before any rotor fault), and how many rotor faults
+  // have acted so far (it changes exactly when the effectiveness may have).
   const RotorVector& rotor_effectiveness() const { return effectiveness_; }
+  long rotor_faults_active() const { return rotor_faults_active_; }
 
  private:
   void activate(long k, const ActuatorValues& actual, StepDerivative& dynamics);
@@ -63,6 +65,7 @@ class FaultSchedule {
   bool stuck_[kNumRotors] = {false, false, false, false};
   RotorVector frozen_tilts_ = RotorVector::Zero();  // [rad]
   bool any_stuck_ = false;
+  long rotor_faults_active_ = 0;
   ActuatorValues adjusted_;
 };
 
