@@ -89,6 +89,19 @@ void register_step_benchmarks() {
       })->Unit(benchmark::kMillisecond);
     }
   }
+  // The paper mission (rigid body, Euler, theorem hover) with the feedback stage (controller at
+  // 200 Hz, 5 ms late, mocap-grade noise: scenarios/paper_pitch18_sensor_noise.yaml) and with a
+  // rotor fault from t = 6 s, against BM_Step/rigid_body/euler/theorem in the same run.
+  Scenario noisy = load_scenario(source_path("scenarios/paper_pitch18_sensor_noise.yaml"));
+  noisy.output.every = TimeGrid::steps_for(noisy.sim.dt, noisy.sim.duration);
+  benchmark::RegisterBenchmark("BM_Step/rigid_body/euler/theorem/feedback",
+                               [noisy](benchmark::State& st) { run_mission(st, noisy); })
+      ->Unit(benchmark::kMillisecond);
+  Scenario faulty = noisy;
+  faulty.faults = {Fault{6.0, FaultKind::kRotor, 0, 0.7}};
+  benchmark::RegisterBenchmark("BM_Step/rigid_body/euler/theorem/feedback_fault",
+                               [faulty](benchmark::State& st) { run_mission(st, faulty); })
+      ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace tiltsim::bench

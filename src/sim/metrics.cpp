@@ -62,10 +62,14 @@ void MetricsAccumulator::add(double t, const State& state, const EulerAngles& at
       m_.max_position_error = error;
       m_.max_position_error_t = t;
     }
+    const double e_roll = wrap_angle(attitude.roll - reference->attitude.roll);
+    const double e_pitch = wrap_angle(attitude.pitch - reference->attitude.pitch);
+    const double e_yaw = wrap_angle(attitude.yaw - reference->attitude.yaw);
     EulerAngles& e = m_.max_attitude_error;
-    e.roll = std::max(e.roll, std::abs(wrap_angle(attitude.roll - reference->attitude.roll)));
-    e.pitch = std::max(e.pitch, std::abs(wrap_angle(attitude.pitch - reference->attitude.pitch)));
-    e.yaw = std::max(e.yaw, std::abs(wrap_angle(attitude.yaw - reference->attitude.yaw)));
+    e.roll = std::max(e.roll, std::abs(e_roll));
+    e.pitch = std::max(e.pitch, std::abs(e_pitch));
+    e.yaw = std::max(e.yaw, std::abs(e_yaw));
+    sum_squared_attitude_error_ += e_roll * e_roll + e_pitch * e_pitch + e_yaw * e_yaw;
     // The rotation angle a between R_WB and the reference: the error quaternion q_ref^-1 q_WB has
     // |vec| = sin(a / 2), increasing in a on [0, pi], so its maximum gives the largest angle.
     const EulerAngles& r = reference->attitude;
@@ -76,8 +80,6 @@ void MetricsAccumulator::add(double t, const State& state, const EulerAngles& at
     }
     const double s2 = (q_W_ref_.conjugate() * state.q_WB).vec().squaredNorm();
     max_half_angle_sine_squared_ = std::max(max_half_angle_sine_squared_, s2);
-    const double a = half_angle_sine_squared_to_angle(s2);
-    sum_squared_attitude_error_ += a * a;
     if (t >= m_.settling.t_start) {
       if (error > m_.settling.band) {
         in_band_since_.reset();

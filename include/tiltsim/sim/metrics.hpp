@@ -53,7 +53,9 @@ struct RunMetrics {
   // R_WB(reference.attitude)), in [0, pi]: for law full_pose the schedule to hold, for law paper
   // its hover-attitude reference.
   double max_attitude_angle_error = 0.0;
-  // [rad] the RMS over every state of that rotation angle: sqrt(mean(a^2))
+  // [rad] over every state: sqrt(mean(e_roll^2 + e_pitch^2 + e_yaw^2)) of the wrapped per-axis
+  // errors of max_attitude_error (the norm of the Euler-angle error; for small errors the rotation
+  // angle of max_attitude_angle_error)
   double rms_attitude_error = 0.0;
   SettlingSpec settling;
   std::optional<double> settling_time;  // [s] after settling.t_start; empty if not settled by t_end
