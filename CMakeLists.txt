@@ -72,6 +72,8 @@ add_library(tiltsim_core STATIC
   src/trim/trim_schedule.cpp
   # sim/
   src/sim/divergence.cpp
+  src/sim/faults.cpp
+  src/sim/feedback.cpp
   src/sim/integrators.cpp
   src/sim/metrics.cpp
   src/sim/scenario.cpp
@@ -94,6 +96,7 @@ add_library(tiltsim_core STATIC
   src/config/input_guard.cpp
   src/config/input_hash.cpp
   src/config/loader.cpp
+  src/config/feedback_keys.cpp
   src/config/model_keys.cpp
   src/config/number_syntax.cpp
   src/config/overrides.cpp

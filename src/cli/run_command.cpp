@@ -158,7 +158,8 @@ ExitCode run(const RunOptions& options) {
   try {
     CsvWriter writer(file.get(), out);
     TimeseriesSink sink(writer, std::holds_alternative<ClosedLoop>(scenario.control),
-                        actuator_model_active(scenario.vehicle.actuators), scenario.wind.enabled);
+                        actuator_model_active(scenario.vehicle.actuators), scenario.wind.enabled,
+                        scenario.output.measured);
     ProgressLine progress("tiltsim: " + printable(scenario.name),
                           options.progress && !options.quiet);
     const auto start = std::chrono::steady_clock::now();

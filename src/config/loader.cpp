@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "config/feedback_keys.hpp"
 #include "config/key_tables.hpp"
 #include "config/model_keys.hpp"
 #include "config/scenario_document.hpp"
@@ -120,6 +121,15 @@ void read_controller(const YamlValue& value, ClosedLoop& c) {
     }
     c.hover = m.enumerator("hover", kHoverModeNames);
   }
+  if (m.has("fault_aware")) {
+    const YamlValue aware = m.take("fault_aware");
+    c.fault_aware = aware.as_bool();
+    if (c.fault_aware && c.law != ControlLaw::kFullPose) {
+      aware.fail(
+          "applies to law full_pose only (the paper law mixes speeds by Eq. (19), with no "
+          "allocation to rescale): set controller.law: full_pose or remove it");
+    }
+  }
   m.finish();
 }
 
@@ -168,6 +178,7 @@ OutputSettings read_output(const YamlValue& value) {
   SectionReader m(value, config::kOutputSection);
   OutputSettings o;
   if (m.has("every")) o.every = m.whole_number("every");
+  if (m.has("measured")) o.measured = m.boolean("measured");
   m.finish();
   return o;
 }
@@ -387,7 +398,12 @@ Scenario read_scenario_tree(const ScenarioDocument& doc, std::vector<std::string
     if (c.hover == HoverMode::kTrim) check_trim_schedule(s.vehicle, c.reference, reference);
     if (c.law == ControlLaw::kFullPose) check_full_pose_schedule(s.vehicle, c.reference, reference);
     s.control = std::move(c);
+    if (m.has("feedback")) s.feedback = read_feedback(m.take("feedback"), s.sim);
   }
+  if (s.output.measured && has_open_loop) {
+    m.take("output").fail("measured: true needs a closed loop (an open loop measures nothing)");
+  }
+  if (m.has("faults")) s.faults = read_faults(m.maps("faults"));
   m.finish();
   return s;
 }

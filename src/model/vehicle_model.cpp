@@ -81,12 +81,15 @@ void add(Wrench& to, const Wrench& w) {
   to.tau_B += w.tau_B;
 }
 
+// The general stages: in wind, with rotor drag, or after a rotor fault (each rotor's thrust and
+// reaction torque scaled by its effectiveness e_i, docs/faults.md Eq. (X1); e_i = 1 scales by
+// exactly 1, so a healthy rotor gives the same bits).
 StateDot rigid_body_air_stage(const Vehicle& vehicle, const State& state,
-                              const ActuatorDrive& drive, const StepDerivative::HeldStep& /*held*/,
+                              const ActuatorDrive& drive, const StepDerivative::HeldStep& held,
                               const Eigen::Vector3d& v_wind_W) {
   const ActuatorValues& actual = state.actuators;
   const ActuatorRates rates = actuator_rates(vehicle.actuators, actual, drive);
-  Wrench wrench = rotor_wrench_B(vehicle, actual.rotor_speeds, actual.tilts);
+  Wrench wrench = rotor_wrench_B(vehicle, actual.rotor_speeds, actual.tilts, held.effectiveness);
   if (vehicle.actuators.rotor_inertia > 0.0) {
     wrench.tau_B +=
         rotor_gyroscopic_torque_B(vehicle.actuators.rotor_inertia, actual, rates, state.w_WB_B);
@@ -98,9 +101,11 @@ StateDot rigid_body_air_stage(const Vehicle& vehicle, const State& state,
   return d;
 }
 
+// The paper form takes thrust Kf w^2 and moment Km w^2 from the speeds: the speeds sqrt(e_i) w_i
+// give e_i Kf w_i^2 (to rounding; exact for e = 0, 1/4, 1); the gyroscopic torque and the rotor
+// drag keep the actual speeds.
 StateDot paper_air_stage(const Vehicle& vehicle, const State& state, const ActuatorDrive& drive,
-                         const StepDerivative::HeldStep& /*held*/,
-                         const Eigen::Vector3d& v_wind_W) {
+                         const StepDerivative::HeldStep& held, const Eigen::Vector3d& v_wind_W) {
   const ActuatorValues& actual = state.actuators;
   const ActuatorRates rates = actuator_rates(vehicle.actuators, actual, drive);
   Eigen::Vector3d tau_extra = Eigen::Vector3d::Zero();
@@ -111,7 +116,9 @@ StateDot paper_air_stage(const Vehicle& vehicle, const State& state, const Actua
   const Wrench h = rotor_drag(vehicle, state, v_wind_W);
   tau_extra += h.tau_B;
   const Eigen::Vector3d f_extra_W = state.q_WB * h.f_B;
-  StateDot d = paper_derivative_in_wind(vehicle, state, actual, tau_extra, f_extra_W, v_wind_W);
+  ActuatorValues thrusting = actual;
+  thrusting.rotor_speeds = held.effectiveness.cwiseSqrt().cwiseProduct(actual.rotor_speeds);
+  StateDot d = paper_derivative_in_wind(vehicle, state, thrusting, tau_extra, f_extra_W, v_wind_W);
   d.rotor_speeds_dot = rates.rotor_accelerations;
   d.tilts_dot = rates.tilt_rates;
   return d;
@@ -156,7 +163,18 @@ StepDerivative::StepDerivative(const Vehicle& vehicle, DynamicsModel model, bool
       wrench_held_(model == DynamicsModel::kRigidBody && rotor_wrench_held_over_step(vehicle)),
       stage_(wrench_held_ ? (air_ ? &held_wrench_air_stage : &held_wrench_stage) : whole_),
       ground_(ground),
-      axes_held_(wrench_held_ && vehicle.rotor_drag_coefficient > 0.0) {}
+      axes_held_(wrench_held_ && vehicle.rotor_drag_coefficient > 0.0),
+      model_(model) {}
+
+void StepDerivative::set_rotor_effectiveness(const RotorVector& effectiveness) {
+  held_.effectiveness = effectiveness;
+  faulty_ = true;
+  // The held wrench (begin_step) is computed with the effectiveness; every other stage, and the
+  // ground contact's derivative at rest, becomes the general one, which applies it.
+  air_ = true;
+  whole_ = whole_stage(model_, true);
+  if (!wrench_held_) stage_ = whole_;
+}
 
 void StepDerivative::ground_contact(const State& start, State& next) const {
   if (!ground_ || !in_ground_contact(next)) return;

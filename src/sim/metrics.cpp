@@ -6,6 +6,15 @@
 #include "tiltsim/sim/time_grid.hpp"
 
 namespace tiltsim {
+namespace {
+
+// The rotation angle a from sin^2(a / 2): a = 2 asin(|vec|), |vec| clamped to 1 against the
+// rounding of a unit quaternion.
+double half_angle_sine_squared_to_angle(double s2) {
+  return 2.0 * std::asin(std::min(1.0, std::sqrt(s2)));
+}
+
+}  // namespace
 
 RotorSpeedLimits rotor_speed_limits(const Vehicle& vehicle) {
   // The clamp of actuators.cpp: vehicle key rotor_speed_limits (default [0, inf)).
@@ -53,10 +62,14 @@ void MetricsAccumulator::add(double t, const State& state, const EulerAngles& at
       m_.max_position_error = error;
       m_.max_position_error_t = t;
     }
+    const double e_roll = wrap_angle(attitude.roll - reference->attitude.roll);
+    const double e_pitch = wrap_angle(attitude.pitch - reference->attitude.pitch);
+    const double e_yaw = wrap_angle(attitude.yaw - reference->attitude.yaw);
     EulerAngles& e = m_.max_attitude_error;
-    e.roll = std::max(e.roll, std::abs(wrap_angle(attitude.roll - reference->attitude.roll)));
-    e.pitch = std::max(e.pitch, std::abs(wrap_angle(attitude.pitch - reference->attitude.pitch)));
-    e.yaw = std::max(e.yaw, std::abs(wrap_angle(attitude.yaw - reference->attitude.yaw)));
+    e.roll = std::max(e.roll, std::abs(e_roll));
+    e.pitch = std::max(e.pitch, std::abs(e_pitch));
+    e.yaw = std::max(e.yaw, std::abs(e_yaw));
+    sum_squared_attitude_error_ += e_roll * e_roll + e_pitch * e_pitch + e_yaw * e_yaw;
     // The rotation angle a between R_WB and the reference: the error quaternion q_ref^-1 q_WB has
     // |vec| = sin(a / 2), increasing in a on [0, pi], so its maximum gives the largest angle.
     const EulerAngles& r = reference->attitude;
@@ -97,10 +110,11 @@ RunMetrics MetricsAccumulator::finish() const {
   RunMetrics out = m_;
   if (m_.has_reference && m_.samples > 0) {
     out.rms_position_error = std::sqrt(sum_squared_error_ / static_cast<double>(m_.samples));
+    out.rms_attitude_error =
+        std::sqrt(sum_squared_attitude_error_ / static_cast<double>(m_.samples));
     if (in_band_since_) out.settling_time = *in_band_since_ - m_.settling.t_start;
     // a = 2 asin(|vec|), |vec| clamped to 1 against the rounding of a unit quaternion.
-    out.max_attitude_angle_error =
-        2.0 * std::asin(std::min(1.0, std::sqrt(max_half_angle_sine_squared_)));
+    out.max_attitude_angle_error = half_angle_sine_squared_to_angle(max_half_angle_sine_squared_);
   }
   out.time_at_rotor_limit =
       TimeGrid(dt_, steps_at_limit_).time(steps_at_limit_);  // k dt, exact for dt = 1/n

@@ -12,6 +12,8 @@
 #include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/model/wind.hpp"
 #include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/faults.hpp"
+#include "tiltsim/sim/feedback.hpp"
 #include "tiltsim/sim/integrators.hpp"
 #include "tiltsim/sim/metrics.hpp"
 #include "tiltsim/sim/time_grid.hpp"
@@ -36,8 +38,8 @@ TimeGrid time_grid(const Scenario& scenario) {
 // kWind (environment.wind): the wind of a step is sampled at its start t and held over it
 // (docs/model.md, "Wind and turbulence"), and without wind the loop is the still-air one.
 template <bool kWind, class Driver>
-RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, SampleSink& sink,
-              const ProgressFn& progress) {
+RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, FaultSchedule& faults,
+              SampleSink& sink, const ProgressFn& progress) {
   const ActuatorParams& actuators = scenario.vehicle.actuators;
   StepDerivative dynamics(scenario.vehicle, scenario.sim.model, scenario.sim.ground, kWind);
   std::optional<WindField> wind;
@@ -58,10 +60,14 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
       wind_W = wind->sample(t);  // -> the wind over [t, t + dt)
       max_wind_speed = std::max(max_wind_speed, wind_W.norm());
     }
-    // reference -> operating point -> controller (or the open-loop schedule)
+    // faults whose time has come (faults.hpp) -> reference -> operating point -> controller (or
+    // the open-loop schedule)
+    faults.begin_step(k, state.actuators, dynamics);
     const DriverOutput out = driver.command(t, state);
-    // -> actuators: the command, clamped, is held over [t, t + dt); ideal channels take it now
-    const ActuatorDrive drive = actuator_drive(actuators, out.command, state.actuators, grid.dt());
+    // -> actuators: the command (a stuck servo's tilt where it froze), clamped, is held over
+    // [t, t + dt); ideal channels take it now
+    const ActuatorDrive drive =
+        actuator_drive(actuators, faults.command(out.command), state.actuators, grid.dt());
     state.actuators = actuators_at_step_start(actuators, state.actuators, drive);
     // -> output of the sample at t (metrics over every step, a row every output.every)
     metrics.add(t, state, out.attitude, out.command, state.actuators, out.reference, !last);
@@ -73,8 +79,8 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
     }
     if (progress && k % kProgressInterval == 0) progress(t, scenario.sim.duration);
     if (k % every == 0 || last) {
-      sink.write(
-          {t, &state, &state.actuators, out.reference, &out.command, kWind ? &wind_W : nullptr});
+      sink.write({t, &state, &state.actuators, out.reference, &out.command,
+                  kWind ? &wind_W : nullptr, out.measured});
       result.t_last_row = t;
     }
     result.t_end = t;
@@ -112,17 +118,35 @@ RunResult run(const Scenario& scenario, const TimeGrid& grid, Driver driver, Sam
   return result;
 }
 
+// A closed-loop driver, behind the feedback stage when the scenario has `feedback:` (chosen once).
+template <bool kWind, class Driver>
+RunResult run_closed_loop(const Scenario& scenario, const TimeGrid& grid, Driver driver,
+                          FaultSchedule& faults, SampleSink& sink, const ProgressFn& progress) {
+  if (scenario.feedback) {
+    Feedback feedback(*scenario.feedback, grid.dt(), scenario.seed, scenario.initial);
+    return run<kWind>(scenario, grid,
+                      FeedbackDriver<Driver>(std::move(driver), std::move(feedback)), faults, sink,
+                      progress);
+  }
+  return run<kWind>(scenario, grid, std::move(driver), faults, sink, progress);
+}
+
 template <bool kWind>
 RunResult run_with(const Scenario& scenario, const TimeGrid& grid, SampleSink& sink,
                    const ProgressFn& progress) {
+  FaultSchedule faults(scenario.faults, grid);  // the run's (faults.hpp), which fault_aware reads
   if (const auto* loop = std::get_if<ClosedLoop>(&scenario.control)) {
     if (loop->law == ControlLaw::kFullPose) {
-      return run<kWind>(scenario, grid, FullPoseDriver(scenario.vehicle, *loop), sink, progress);
+      return run_closed_loop<kWind>(
+          scenario, grid,
+          FullPoseDriver(scenario.vehicle, *loop, loop->fault_aware ? &faults : nullptr), faults,
+          sink, progress);
     }
-    return run<kWind>(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), sink, progress);
+    return run_closed_loop<kWind>(scenario, grid, ClosedLoopDriver(scenario.vehicle, *loop), faults,
+                                  sink, progress);
   }
-  return run<kWind>(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), sink,
-                    progress);
+  return run<kWind>(scenario, grid, OpenLoopDriver(std::get<OpenLoop>(scenario.control)), faults,
+                    sink, progress);
 }
 
 }  // namespace

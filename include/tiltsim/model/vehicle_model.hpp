@@ -71,7 +71,10 @@ class StepDerivative {
   void begin_step(const State& start, const ActuatorDrive& drive) {
     drive_ = &drive;
     if (wrench_held_) {
-      held_.rotors = rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
+      held_.rotors =
+          faulty_ ? rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts,
+                                   held_.effectiveness)
+                  : rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
       if (axes_held_) held_.axes = thrust_axes_B(start.actuators.tilts);
     }
   }
@@ -81,6 +84,14 @@ class StepDerivative {
     return stage_(vehicle_, state, *drive_, held_, v_wind_W_);
   }
 
+  // From the next step on, rotor i makes only the fraction effectiveness[i] in [0, 1] of its
+  // thrust and reaction torque (a rotor fault, docs/faults.md Eq. (X1)); its speed and gyroscopic
+  // torque are unchanged. A run without a rotor fault never calls this and keeps the plain path;
+  // after it every stage is the general one (the air stages, which take the effectiveness; in
+  // still air their wind is zero, the same bits as the still-air derivative).
+  void set_rotor_effectiveness(const RotorVector& effectiveness);
+  const RotorVector& rotor_effectiveness() const { return held_.effectiveness; }
+
   // With sim.ground, a step from `start` that ends in the ground (ground.hpp) gets the contact:
   // `next` is changed in place, using the whole derivative at rest on the ground. Otherwise, and
   // for a step that ends above the ground, `next` is left as it is.
@@ -89,8 +100,9 @@ class StepDerivative {
  public:
   // What a step holds when the actuators are held over it (wrench_held_).
   struct HeldStep {
-    Wrench rotors;   // the rotors' wrench, Eq. (M7)
-    RotorAxes axes;  // their thrust axes (with rotor drag)
+    Wrench rotors;                                    // the rotors' wrench, Eq. (M7)
+    RotorAxes axes;                                   // their thrust axes (with rotor drag)
+    RotorVector effectiveness = RotorVector::Ones();  // [-] rotor faults; the air stages use it
   };
 
  private:
@@ -110,6 +122,8 @@ class StepDerivative {
   bool axes_held_ = false;                // wrench_held_ with rotor drag: the thrust axes too
   HeldStep held_;                         // the current step's, when wrench_held_
   Eigen::Vector3d v_wind_W_ = Eigen::Vector3d::Zero();  // [m/s] the current step's
+  DynamicsModel model_;
+  bool faulty_ = false;  // set_rotor_effectiveness was called: the general (air) stages
 };
 
 }  // namespace tiltsim

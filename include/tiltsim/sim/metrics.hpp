@@ -53,6 +53,10 @@ struct RunMetrics {
   // R_WB(reference.attitude)), in [0, pi]: for law full_pose the schedule to hold, for law paper
   // its hover-attitude reference.
   double max_attitude_angle_error = 0.0;
+  // [rad] over every state: sqrt(mean(e_roll^2 + e_pitch^2 + e_yaw^2)) of the wrapped per-axis
+  // errors of max_attitude_error (the norm of the Euler-angle error; for small errors the rotation
+  // angle of max_attitude_angle_error)
+  double rms_attitude_error = 0.0;
   SettlingSpec settling;
   std::optional<double> settling_time;  // [s] after settling.t_start; empty if not settled by t_end
   // Actuators (applied values).
@@ -93,8 +97,9 @@ class MetricsAccumulator {
  private:
   double dt_;
   RunMetrics m_;
-  double sum_squared_error_ = 0.0;       // [m^2]
-  std::optional<double> in_band_since_;  // [s] start of the current stretch inside the band
+  double sum_squared_error_ = 0.0;           // [m^2]
+  double sum_squared_attitude_error_ = 0.0;  // [rad^2]
+  std::optional<double> in_band_since_;      // [s] start of the current stretch inside the band
   long steps_at_limit_ = 0;
   long steps_at_tilt_limit_ = 0;
   long steps_at_tilt_rate_limit_ = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -18,6 +19,8 @@
 #include "tiltsim/model/vehicle_model.hpp"
 #include "tiltsim/model/wind.hpp"
 #include "tiltsim/sim/divergence.hpp"
+#include "tiltsim/sim/faults.hpp"
+#include "tiltsim/sim/feedback.hpp"
 #include "tiltsim/sim/integrators.hpp"
 
 namespace tiltsim {
@@ -32,7 +35,8 @@ struct SimSettings {
 };
 
 struct OutputSettings {
-  long every = 1;  // write every Nth step (the last step is always written)
+  long every = 1;         // write every Nth step (the last step is always written)
+  bool measured = false;  // output.measured: add the controller's sample (the _meas columns)
 };
 
 struct ClosedLoop {
@@ -40,6 +44,9 @@ struct ClosedLoop {
   Gains gains;                            // law == kPaper
   HoverMode hover = HoverMode::kTheorem;  // law == kPaper only
   FullPoseGains full_pose_gains;          // law == kFullPose
+  // law == kFullPose: from each rotor fault's time (Scenario::faults) the allocation rescales the
+  // rotor's columns by its effectiveness (controller.fault_aware; docs/faults.md)
+  bool fault_aware = false;
   // hover == kTrim: simulate() flies the trims along reference.attitude(); law == kFullPose: the
   // attitude schedule is the attitude to hold, independent of the position.
   Reference reference;
@@ -65,7 +72,9 @@ struct Scenario {
   OutputSettings output;
   State initial;
   std::variant<ClosedLoop, OpenLoop> control;
-  WindSettings wind;  // environment.wind (wind.hpp); off by default
+  WindSettings wind;                         // environment.wind (wind.hpp); off by default
+  std::optional<FeedbackSettings> feedback;  // closed loop; none: the true state at every step
+  std::vector<Fault> faults;                 // faults.hpp, in the file's order
 };
 
 }  // namespace tiltsim

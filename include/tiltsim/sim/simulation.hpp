@@ -33,6 +33,7 @@ struct Sample {
   const ReferenceSample* reference = nullptr;  // null in open loop
   const ActuatorValues* command = nullptr;
   const Eigen::Vector3d* wind_W = nullptr;  // [m/s] the wind over [t, t + dt); null without wind
+  const State* measured = nullptr;  // the controller's sample (feedback.hpp); null: the state
 };
 
 class SampleSink {
