@@ -302,11 +302,16 @@ AllocationResult WrenchAllocator::allocate(const Wrench& desired_B,
     result.command.tilts[i] = clamped;
     result.command.rotor_speeds[i] = speed;
   }
-  // The wrench of the command: A X when the command is X's own (to rounding), else recomputed.
-  result.achieved_B =
-      to_wrench(A_ * (reproduces_X ? X
-                                   : allocation_vector(vehicle_, result.command.rotor_speeds,
-                                                       result.command.tilts)));
+  // The wrench of the command: the desired one when X solves A X = w and the command is X's own
+  // (A X = w to rounding: no product needed), else A X of the command's X.
+  if (reproduces_X && !result.saturated) {
+    result.achieved_B = desired_B;
+  } else {
+    result.achieved_B =
+        to_wrench(A_ * (reproduces_X ? X
+                                     : allocation_vector(vehicle_, result.command.rotor_speeds,
+                                                         result.command.tilts)));
+  }
   return result;
 }
 

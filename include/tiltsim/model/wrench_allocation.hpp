@@ -50,7 +50,7 @@ Wrench to_wrench(const WrenchVector& v);
 
 struct AllocationResult {
   ActuatorValues command;  // rotor speeds [rad/s], four independent tilts [rad]
-  Wrench achieved_B;       // A X of the chosen X (== desired unless saturated)
+  Wrench achieved_B;       // A X of the chosen X (the desired wrench itself unless saturated)
   bool saturated =
       false;  // no admissible X gives the desired wrench: the fallback priority applied
 };
