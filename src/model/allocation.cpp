@@ -73,6 +73,28 @@ Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
   return w;
 }
 
+RotorAxes thrust_axes_B(const RotorVector& tilts) {
+  RotorAxes axes;
+  for (int i = 0; i < kNumRotors; ++i)
+    axes[static_cast<std::size_t>(i)] = thrust_axis_B(i, tilts[i]);
+  return axes;
+}
+
+Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
+                      const RotorAxes& axes, const RotorVector& effectiveness) {
+  // As the effectiveness overload above, with its axes given.
+  Wrench w;
+  for (int i = 0; i < kNumRotors; ++i) {
+    const double w2 = effectiveness[i] * (rotor_speeds[i] * rotor_speeds[i]);
+    const Eigen::Vector3d& a = axes[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d thrust = vehicle.thrust_coefficient * w2 * a;
+    w.f_B += thrust;
+    w.tau_B += rotor_position_B(vehicle.arm_length, i).cross(thrust) +
+               kSpinDirection[static_cast<std::size_t>(i)] * vehicle.torque_coefficient * w2 * a;
+  }
+  return w;
+}
+
 const Eigen::Matrix4d& mixing_matrix() {
   // Eq. (19), as printed; columns: (w_h + dw_f, dw_phi, dw_theta, dw_psi).
   static const Eigen::Matrix4d kMixing = (Eigen::Matrix4d() << 1, 0, -1, 1,  //

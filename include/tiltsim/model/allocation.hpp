@@ -48,6 +48,14 @@ Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
 Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
                       const RotorVector& tilts, const RotorVector& effectiveness);
 
+// The four thrust axes a_i in B (thrust_axis_B), and the wrench of the effectiveness overload
+// from axes computed already (with rotor drag they are held over a step: one set of sines and
+// cosines a step, not two). The same operations, so the same values, as the overloads above.
+using RotorAxes = std::array<Eigen::Vector3d, kNumRotors>;
+RotorAxes thrust_axes_B(const RotorVector& tilts);
+Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
+                      const RotorAxes& axes, const RotorVector& effectiveness);
+
 // Eq. (19): rotor speeds from (w_h + dw_f, dw_phi, dw_theta, dw_psi), as printed.
 const Eigen::Matrix4d& mixing_matrix();
 

@@ -22,10 +22,6 @@ namespace tiltsim {
 Wrench rotor_drag_wrench_B(const Vehicle& vehicle, const ActuatorValues& actual,
                            const Eigen::Vector3d& v_air_B, const Eigen::Vector3d& w_WB_B);
 
-// The four thrust axes a_i in B at `tilts` [rad] (thrust_axis_B, allocation.hpp).
-using RotorAxes = std::array<Eigen::Vector3d, kNumRotors>;
-RotorAxes thrust_axes_B(const RotorVector& tilts);
-
 // The same with the axes of actual.tilts given (held over a step: no trigonometry per stage).
 Wrench rotor_drag_wrench_B(const Vehicle& vehicle, const ActuatorValues& actual,
                            const RotorAxes& axes, const Eigen::Vector3d& v_air_B,

@@ -70,12 +70,16 @@ class StepDerivative {
   // Starts a step from `start` whose actuators follow `drive` (which must outlive the step).
   void begin_step(const State& start, const ActuatorDrive& drive) {
     drive_ = &drive;
-    if (wrench_held_) {
+    if (wrench_held_ && axes_held_) {
+      // With rotor drag: the axes once, for the wrench and the stages' H-forces.
+      held_.axes = thrust_axes_B(start.actuators.tilts);
+      held_.rotors =
+          rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, held_.axes, held_.effectiveness);
+    } else if (wrench_held_) {
       held_.rotors =
           faulty_ ? rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts,
                                    held_.effectiveness)
                   : rotor_wrench_B(vehicle_, start.actuators.rotor_speeds, start.actuators.tilts);
-      if (axes_held_) held_.axes = thrust_axes_B(start.actuators.tilts);
     }
   }
 
