@@ -126,3 +126,26 @@ TEST_CASE("full pose flies the paper mission on the actuated vehicle",
   CHECK(r.t_end == s.sim.duration);
   CHECK(r.metrics.final_position_error < 0.01);
 }
+
+// In a steady crosswind W through the linear drag C (docs/model.md Eq. (W2)) the position loop, a
+// PD without integral action (docs/control.md (C10)), settles where its proportional force meets
+// the drag: m kp_y e_y = C_y W, so e_y = C_y W / (m kp_y) downwind, exactly (the reference is
+// held after t = 3 s and the vehicle is at rest at the end, where the drag is C_y W). The attitude
+// loop does not see the wind: roll 30, pitch 30 held as in still air.
+TEST_CASE(
+    "full pose at roll 30, pitch 30 in a 5 m/s crosswind: the PD's steady offset, attitude "
+    "held",
+    "[verification][full_pose][wind]") {
+  const Scenario s =
+      load_scenario(testing::source_path("scenarios/fullpose_hover_30_30_crosswind.yaml"));
+  const Flight f = fly("fullpose_hover_30_30_crosswind");
+  const testing::Recorded& last = f.samples.back();
+  const double offset =
+      s.vehicle.linear_drag.y() * s.wind.mean.y() /
+      (s.vehicle.mass * std::get<ClosedLoop>(s.control).full_pose_gains.kp_position.y());
+  CHECK(last.state.p_WB.y() - last.reference.p.y() == Approx(offset).epsilon(1e-6));
+  CHECK(std::abs(last.state.p_WB.x() - last.reference.p.x()) <= 1e-6);
+  CHECK(std::abs(last.state.p_WB.z() - last.reference.p.z()) <= 1e-6);
+  CHECK(attitude_error_deg(last) <= 0.01);
+  CHECK(f.result.max_wind_speed == Approx(5.0));
+}
