@@ -141,6 +141,17 @@ void register_step_benchmarks() {
   benchmark::RegisterBenchmark("BM_Step/rigid_body/euler/theorem/feedback_fault",
                                [faulty](benchmark::State& st) { run_mission(st, faulty); })
       ->Unit(benchmark::kMillisecond);
+  // Every model of the real world at once: the feedback stage and the fault above, in the wind of
+  // kAirs (mean wind, gust, Dryden turbulence, drag on the air-relative velocity), and the same
+  // with rotor drag too; against BM_Step/rigid_body/euler/theorem in the same run.
+  for (const Variant& air : kAirs) {
+    Scenario all = faulty;
+    air.apply(all);
+    const std::string name = std::string("BM_Step/rigid_body/euler/theorem/all_models_") + air.name;
+    benchmark::RegisterBenchmark(name.c_str(), [all](benchmark::State& st) {
+      run_mission(st, all);
+    })->Unit(benchmark::kMillisecond);
+  }
 }
 
 }  // namespace tiltsim::bench
