@@ -18,6 +18,7 @@ packages=(
   python3-matplotlib parallel bsdutils   # plots, sweeps (GNU parallel), script(1) for the tty test
   help2man dpkg-dev                      # the man page; cpack -G DEB's Depends (dpkg-shlibdeps)
   python3-jsonschema python3-yaml        # the schema test (tests/schema)
+  procps                                 # pgrep: the batch tests find the workers of a batch
 )
 ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev clang-format-14)
 cluster_packages=(slurm-wlm munge openssh-server iproute2 procps)  # iproute2, procps: ss, ps
