@@ -59,18 +59,7 @@ Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
 Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
                       const RotorVector& tilts, const RotorVector& effectiveness) {
   // docs/model.md Eq. (M7) with each rotor's share scaled by e_i: docs/faults.md Eq. (X1).
-  Eigen::Vector3d axes[kNumRotors];
-  for (int i = 0; i < kNumRotors; ++i) axes[i] = thrust_axis_B(i, tilts[i]);
-  Wrench w;
-  for (int i = 0; i < kNumRotors; ++i) {
-    const double w2 = effectiveness[i] * (rotor_speeds[i] * rotor_speeds[i]);
-    const Eigen::Vector3d& a = axes[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d thrust = vehicle.thrust_coefficient * w2 * a;
-    w.f_B += thrust;
-    w.tau_B += rotor_position_B(vehicle.arm_length, i).cross(thrust) +
-               kSpinDirection[static_cast<std::size_t>(i)] * vehicle.torque_coefficient * w2 * a;
-  }
-  return w;
+  return rotor_wrench_B(vehicle, rotor_speeds, thrust_axes_B(tilts), effectiveness);
 }
 
 RotorAxes thrust_axes_B(const RotorVector& tilts) {
@@ -82,7 +71,8 @@ RotorAxes thrust_axes_B(const RotorVector& tilts) {
 
 Wrench rotor_wrench_B(const Vehicle& vehicle, const RotorVector& rotor_speeds,
                       const RotorAxes& axes, const RotorVector& effectiveness) {
-  // As the effectiveness overload above, with its axes given.
+  // docs/model.md Eq. (M7) with each rotor's share scaled by e_i (docs/faults.md Eq. (X1)), from
+  // the axes a_i given.
   Wrench w;
   for (int i = 0; i < kNumRotors; ++i) {
     const double w2 = effectiveness[i] * (rotor_speeds[i] * rotor_speeds[i]);

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "model_test_support.hpp"
 #include "tiltsim/control/full_pose_controller.hpp"
 #include "tiltsim/model/allocation.hpp"
 
@@ -9,16 +10,7 @@ using namespace tiltsim;
 
 namespace {
 
-Vehicle test_vehicle() {
-  Vehicle v;  // configs/vehicle.yaml
-  v.mass = 0.468;
-  v.gravity = 9.81;
-  v.arm_length = 0.225;
-  v.inertia = {4.856e-3, 4.856e-3, 8.801e-3};
-  v.thrust_coefficient = 2.98e-6;
-  v.torque_coefficient = 1.14e-7;
-  return v;
-}
+Vehicle test_vehicle() { return testing::reference_vehicle(); }  // configs/vehicle.yaml
 
 FullPoseGains test_gains() {
   FullPoseGains g;
