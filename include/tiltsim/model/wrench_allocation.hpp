@@ -39,20 +39,23 @@ constexpr int cosine_index(int index) { return 2 * index + 1; }
 EffectivenessMatrix effectiveness_matrix(const Vehicle& vehicle,
                                          const RotorVector& effectiveness = RotorVector::Ones());
 
-// X of given rotor speeds [rad/s] and tilts [rad] (Eq. (C1)), and back: w_i = sqrt(|(s_i, c_i)| /
-// Kf), theta_i = atan2(s_i, c_i) (Eq. (C3)); a rotor whose force is below `hold_force` [N] keeps
-// previous_tilts[i] (atan2 is undefined at the origin).
+// X of given rotor speeds [rad/s] and tilts [rad]: (s_i, c_i) = Kf w_i^2 (sin, cos)(theta_i),
+// Eq. (C1). (The way back, Eq. (C3), is inside WrenchAllocator::allocate.)
 AllocationVector allocation_vector(const Vehicle& vehicle, const RotorVector& rotor_speeds,
                                    const RotorVector& tilts);
 
+// [f_B; tau_B] as one vector, and back.
 WrenchVector to_vector(const Wrench& w);
 Wrench to_wrench(const WrenchVector& v);
 
 struct AllocationResult {
   ActuatorValues command;  // rotor speeds [rad/s], four independent tilts [rad]
-  Wrench achieved_B;       // A X of the chosen X (== desired unless saturated)
-  bool saturated =
-      false;  // no admissible X gives the desired wrench: the fallback priority applied
+  // The wrench of `command` (A X of its X): the desired one, to rounding, unless saturated (or a
+  // tilt held at near-zero force, which changes it by < 1e-9 m g).
+  Wrench achieved_B;
+  // No admissible X gives the desired wrench: the fallback priority applied (Eq. (C8)); or a
+  // rotor was raised to the lower speed limit (Eq. (C9)).
+  bool saturated = false;
 };
 
 // Everything constant (A, its pseudo-inverse, the null-space basis, the limits) is computed once in
