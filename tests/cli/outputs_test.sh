@@ -191,17 +191,26 @@ check "no temporary after the dump's EFBIG" no_temps .
 # 10^8 steps (minutes), 10^5 rows: still running whenever a signal is sent.
 sed -e "s|duration: [0-9.]*|duration: 100000.0|" -e "s|every: [0-9]*|every: 1000|" in/hover.yaml >in/long.yaml &&
   cp in/long.yaml pristine/
-# Starts a long run into sig.csv, waits until its temporary holds rows; sets pid and temp.
-start_long_run() {
-  "$T" run in/long.yaml -q -o sig.csv 2>err &
-  pid=$! temp=""
-  for ((i = 0; i < 600; ++i)); do
+# Waits (up to 120 s: a sanitizer build on a loaded machine starts slowly) until run $pid has
+# created its temporary, then 0.2 s more, by which the run has armed its signal cleanup (it does so
+# right after creating the temporary, before the first step); sets temp. The temporary may still
+# be empty: the CSV is written in large blocks.
+wait_for_temporary() {
+  temp=""
+  for ((i = 0; i < 2400; ++i)); do
     temp=$(compgen -G ".tiltsim-$pid-*" | head -1)
-    [[ -n $temp && -s $temp ]] && return 0
+    [[ -n $temp ]] && { sleep 0.2; return 0; }
     sleep 0.05
   done
+  return 1
+}
+# Starts a long run into sig.csv and waits for its temporary; sets pid and temp.
+start_long_run() {
+  "$T" run in/long.yaml -q -o sig.csv 2>err &
+  pid=$!
+  wait_for_temporary && return 0
   kill -KILL "$pid"
-  fatal "the run never wrote its temporary"
+  fatal "the run never created its temporary"
 }
 echo "previous" >sig.csv
 ulimit -c 0  # SIGQUIT, SIGABRT, SIGSEGV would dump core
@@ -219,11 +228,7 @@ done
 # A signal ignored at the start (nohup) stays ignored: SIGHUP does not stop the run.
 ( trap '' HUP; exec "$T" run in/long.yaml -q -o sig.csv ) 2>err &
 pid=$!
-for ((i = 0; i < 600; ++i)); do
-  temp=$(compgen -G ".tiltsim-$pid-*" | head -1)
-  [[ -n $temp && -s $temp ]] && break
-  sleep 0.05
-done
+wait_for_temporary || { kill -KILL "$pid"; fatal "the run never created its temporary"; }
 kill -HUP "$pid"
 sleep 0.3
 check "an ignored SIGHUP leaves the run running" kill -0 "$pid"
